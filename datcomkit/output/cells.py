@@ -109,6 +109,7 @@ def field_slices(edges: list[int]) -> list[slice]:
 
 
 _BLANK_CELL = (NAN, Missing.BLANK)
+_WORD_CELLS = {"": _BLANK_CELL, "NDM": (NAN, Missing.NDM), "NA": (NAN, Missing.NA)}
 
 
 def fixed_cells(line: str, slices: list[slice]) -> list[tuple[float, Missing | None]] | None:
@@ -122,30 +123,24 @@ def fixed_cells(line: str, slices: list[slice]) -> list[tuple[float, Missing | N
     tail = line[slices[-1].stop:]
     if tail and not tail.isspace():
         return None
-    cells: list[tuple[float, Missing | None]] = []
-    append = cells.append
-    for field in slices:
-        text = line[field]
-        if not text or text.isspace():
-            append(_BLANK_CELL)
-            continue
-        try:
-            value = float(text)  # float() itself skips the blanks around the number
-        except ValueError:
-            cell = _unusual(text.strip())
-            if cell is None:
-                return None
-            append(cell)
-            continue
-        append((value, None) if -FILL < value < FILL else _special(value))
-    return cells
+    cells = [field_cell(line[field].strip()) for field in slices]
+    return None if None in cells else cells
+
+
+def field_cell(text: str) -> tuple[float, Missing | None] | None:
+    """The cell of one stripped fixed field: a number, a marker, blank; None when it is none of these."""
+    cell = _WORD_CELLS.get(text)
+    if cell is not None:
+        return cell
+    try:
+        value = float(text)
+    except ValueError:
+        return _unusual(text)
+    return (value, None) if -FILL < value < FILL else _special(value)
 
 
 def _unusual(text: str) -> tuple[float, Missing | None] | None:
-    """A field float() cannot read: a marker, asterisks, or a number in an old style."""
-    word = _WORDS.get(text)
-    if word is not None:
-        return (NAN, word)
+    """A field float() cannot read: asterisks, or a number in an old style."""
     if text[0] == "*" and text.strip("*") == "":
         return (NAN, Missing.OVERFLOW)
     if text[0] in "0123456789.+-":
@@ -166,52 +161,58 @@ def _special(value: float) -> tuple[float, Missing]:
     return (NAN, Missing.UNDEFINED)
 
 
-# A line that can only be a row of numbers and markers (no other letters).
-ROW_LINE = re.compile(r"[ 0][ 0-9.+\-EeDNAMaIfinty*]*")
+class FixedLayout:
+    """The fixed fields of one of DATCOM's FORMAT statements, decoded a block of rows at a time."""
 
+    def __init__(self, edges: list[int]) -> None:
+        self.slices = field_slices(edges)
+        # One row: the carriage control, each field (shorter at the end of a short line),
+        # then nothing but blanks.  Anchored per line, so a line with text past the last
+        # field matches nowhere and the count of rows tells.
+        fields = "".join(f"(.{{0,{field.stop - field.start}}})" for field in self.slices)
+        self._row = re.compile(rf"^.{fields}[ ]*$", re.M)
 
-def fixed_columns(lines: list[str], slices: list[slice]) -> list[tuple[tuple[float, ...], tuple]] | None:
-    """Decode whole columns of rows printed in fixed fields: (values, missing) per field.
+    def columns(self, block: str) -> list[tuple[tuple[float, ...], tuple[Missing | None, ...]]] | None:
+        """(values, missing) per field of the rows of ``block`` (whole lines, each ending in a newline).
 
-    The common case, a column of plain numbers, is converted in one pass; a column
-    with blanks or markers is decoded cell by cell.  None when a field holds
-    something that is not a cell (the caller then decodes row by row).
-    """
-    stop = slices[-1].stop
-    for line in lines:
-        tail = line[stop:]
-        if tail and not tail.isspace():
+        A column of plain numbers is converted in one pass, a column of one repeated
+        marker or of a first-row value over blanks (how DATCOM prints derivatives it
+        computes once) without looking at each cell; other columns cell by cell.
+        None when a line is not a row of this layout or a field holds something that
+        is not a cell (the caller then decodes row by row).
+        """
+        rows = self._row.findall(block)
+        n = len(rows)
+        if n != block.count("\n"):
             return None
-    n = len(lines)
-    columns = []
-    for field in slices:
-        texts = [line[field] for line in lines]
-        try:
-            values = list(map(float, texts))
-        except ValueError:
-            values = None
-        if values is not None:
-            total = sum(values)
-            if total - total == 0.0 and max(map(abs, values)) < FILL:  # all finite, no fill value
-                columns.append((tuple(values), (None,) * n))
-                continue
-        cells = []
-        for text in texts:
-            if not text or text.isspace():
-                cells.append(_BLANK_CELL)
-                continue
+        columns = []
+        for texts in zip(*rows):
             try:
-                value = float(text)
+                values = list(map(float, texts))
             except ValueError:
-                cell = _unusual(text.strip())
+                values = None
+            if values is not None:
+                total = sum(values)
+                if total - total == 0.0 and max(map(abs, values)) < FILL:  # all finite, no fill value
+                    columns.append((tuple(values), (None,) * n))
+                    continue
+            stripped = list(map(str.strip, texts))
+            first = stripped[0]
+            same = stripped.count(first) == n
+            if same or (first and stripped.count("") == n - 1):
+                cell = field_cell(first)
                 if cell is None:
                     return None
-                cells.append(cell)
+                rest = 0 if same else n - 1
+                columns.append(((cell[0],) * (n - rest) + (NAN,) * rest,
+                                (cell[1],) * (n - rest) + (Missing.BLANK,) * rest))
                 continue
-            cells.append((value, None) if -FILL < value < FILL else _special(value))
-        values_, missing = zip(*cells)
-        columns.append((values_, missing))
-    return columns
+            cells = list(map(field_cell, stripped))
+            if None in cells:
+                return None
+            values_, missing = zip(*cells)
+            columns.append((values_, missing))
+        return columns
 
 
 def header_centres(line: str, names: list[str]) -> list[float]:

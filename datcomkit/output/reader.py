@@ -20,7 +20,7 @@ from lark.exceptions import UnexpectedInput
 
 from ..errors import DatcomError, Diagnostic, Severity
 from ..resources import lalr_parser
-from .cells import (FILL, NAN, Missing, assign, boundaries, field_slices, fixed_cells, fixed_columns,
+from .cells import (FILL, NAN, FixedLayout, Missing, assign, boundaries, fixed_cells,
                     header_centres, row_cells, split_cells)
 from .model import Column, DatcomOutput, FlightCondition, Matrix, OutputCase, Page, Table
 
@@ -60,7 +60,7 @@ DELTA_MATRICES = [
     ("CENTER-OF-PRESSURE LOCATION OF NORMAL FORCE", "pressure_centre_normal", "XCP(N)"),
     ("CENTER-OF-PRESSURE LOCATION OF AXIAL FORCE", "pressure_centre_axial", "XCP(A)"),
 ]
-FIELD_SLICES = {kind: field_slices(edges) for kind, edges in FIELD_EDGES.items()}
+FIXED_LAYOUTS = {kind: FixedLayout(edges) for kind, edges in FIELD_EDGES.items()}
 SECTION_NAMES = ["UPPER ABSCISSA", "UPPER ORDINATE", "LOWER ABSCISSA", "LOWER ORDINATE",
                  "X-FRACTION CHORD", "MEAN LINE", "THICKNESS"]
 CONDITION_FIELDS = ["mach", "altitude", "velocity", "pressure", "temperature", "reynolds",
@@ -78,7 +78,7 @@ _ECHO_NOTES = ("ERROR IN CARD BELOW", "ERROR(S),THIS CASE NOT RUN")
 _ROW_BLOCK = re.compile(r"(?:[ 0]?[ ]*\n)*((?:[ 0](?=[^\n]*[^ \n])[ 0-9.+\-EeDNAMaIfinty*]*\n)+)")
 _FLTCON_GROUP = re.compile(r"^ \$FLTCON\b.*?\$", re.M | re.S)
 _NOTE_LINE = re.compile(r"^.[ ]*\*\*\*.*$|^.*NOTE.*$", re.M)  # footnotes and notes of a page
-_ALERT = re.compile(r"ERROR|WARNING|ILLEGAL|NOT RUN|ABORTED", re.IGNORECASE)
+_ALERT_WORDS = ("ERROR", "WARNING", "ILLEGAL", "NOT RUN", "ABORTED")  # DATCOM's own messages, any case
 _ECHO_DERIV = re.compile(r"^DERIV (RAD|DEG)", re.M)
 _ECHO_CASEID = re.compile(r"^CASEID(.*)$", re.M)
 _LEGEND = re.compile(r"^(?:0 (?:[A-F] - |ERROR CODES - )|1 +CONERR - INPUT ERROR CHECKING)")
@@ -115,6 +115,7 @@ class OutputBuilder:
         self.schedule: tuple[float | None, ...] = ()  # the ALSCHD DATCOM runs, as last echoed
         self.last_content_line = len(text.rstrip().split("\n"))
         self.condition_layouts: dict[tuple[str, str, str], tuple[list[float], list[str]]] = {}
+        self.fltcon_schedules: dict[str, tuple[tuple[float, ...] | None, int | None]] = {}
 
     def error(self, message: str, line: Line | int) -> OutputError:
         number = line.number if isinstance(line, Line) else line
@@ -206,45 +207,43 @@ class OutputBuilder:
         groups = _FLTCON_GROUP.findall(echo)
         if not groups:
             return
-        from ..card import reads_card
-
-        try:
-            card = reads_card("\n".join(groups) + "\n")
-        except DatcomError:
+        text = "\n".join(groups) + "\n"
+        if text not in self.fltcon_schedules:  # cases of one file often repeat their $FLTCON
+            self.fltcon_schedules[text] = _fltcon_schedule(text)
+        schedule, nalpha = self.fltcon_schedules[text]
+        if schedule is None and nalpha is None:
             return
-        fltcon = card.effective()[0].get("FLTCON") if card.cases else None
-        if fltcon is None or (fltcon.ALSCHD is None and fltcon.NALPHA is None):
-            return
-        alphas = list(fltcon.ALSCHD or self.schedule)
-        count = fltcon.NALPHA if fltcon.NALPHA is not None else len(alphas)
+        alphas = list(schedule or self.schedule)
+        count = nalpha if nalpha is not None else len(alphas)
         self.schedule = tuple((alphas + [None] * count)[:count])
 
-    def _check_alphas(self, kind: str, printed: list[tuple[float, Missing | None]],
-                      lines: list[Line]) -> None:
+    def _check_alphas(self, kind: str, alphas: tuple[float, ...], missing: tuple[Missing | None, ...],
+                      first_line: int) -> None:
         """A table's ALPHA rows must be the case's schedule, in order, from its first angle.
 
         DATCOM may stop early (supersonic methods cover fewer angles), so a shorter
         table is fine unless the file ends there; a row out of the schedule is not.
+        The rows are consecutive lines from ``first_line``.
         """
-        if not self.schedule:
+        schedule = self.schedule
+        if not schedule:
             return
-        for i, (alpha, missing) in enumerate(printed):
-            expected = self.schedule[i] if i < len(self.schedule) else None
-            if i >= len(self.schedule) or (missing is None and expected is not None
-                                           and abs(alpha - expected) > 0.0051 + 1e-9 * abs(expected)):
+        for i, (alpha, why) in enumerate(zip(alphas, missing)):
+            expected = schedule[i] if i < len(schedule) else None
+            if i >= len(schedule) or (why is None and expected is not None
+                                      and abs(alpha - expected) > 0.0051 + 1e-9 * abs(expected)):
                 raise self.error(f"the {kind} table's row {i + 1} is ALPHA={alpha:g} but the case's "
                                  f"schedule has {expected if expected is not None else 'no angle'} "
-                                 "there: a row is missing or the table is garbled", lines[i])
-        last = lines[-1]
-        if len(printed) < len(self.schedule) and last.number >= self.last_content_line:
-            raise self.error(f"the {kind} table has {len(printed)} of the case's {len(self.schedule)} "
+                                 "there: a row is missing or the table is garbled", first_line + i)
+        last = first_line + len(alphas) - 1
+        if len(alphas) < len(schedule) and last >= self.last_content_line:
+            raise self.error(f"the {kind} table has {len(alphas)} of the case's {len(schedule)} "
                              "angles of attack and the file ends there: it is cut", last)
 
     def _diagnose(self, line: Line, case: int | None, out: list[Diagnostic]) -> None:
         text = line.text[1:].strip()
         upper = text.upper()
-        if not text or ("ERROR" not in upper and "WARNING" not in upper and "ILLEGAL" not in upper
-                        and "NOT RUN" not in upper and "ABORTED" not in upper):
+        if not text or not any(word in upper for word in _ALERT_WORDS):
             return
         severity = Severity.ERROR if any(word in upper for word in _ERROR_WORDS) else Severity.WARNING
         out.append(Diagnostic(severity=severity, message=f"DATCOM: {' '.join(text.split())}",
@@ -285,10 +284,10 @@ class OutputBuilder:
                 if child.data in ("static_table", "dynamic_table") and unit:
                     deriv = deriv or unit
         page_text = "\n".join(line.text for line in text_lines)
-        if _ALERT.search(page_text):
+        upper = page_text.upper()
+        if any(word in upper for word in _ALERT_WORDS):
             for line in text_lines:
-                if _ALERT.search(line.text):
-                    self._diagnose(line, case, diagnostics)
+                self._diagnose(line, case, diagnostics)
         title = heading[0] if heading else ""
         auxiliary_values: dict[str, float] = {}
         if title == "CONFIGURATION AUXILIARY AND PARTIAL OUTPUT":
@@ -395,9 +394,9 @@ class OutputBuilder:
             bounds = boundaries(header_centres(header.text, names))
         except ValueError as error:
             raise self.error(f"unreadable {kind} table header: {error}", header) from None
-        slices = FIELD_SLICES.get(kind)
-        if slices is not None and token is not None:
-            fast = self._fixed_rows(kind, header, token, names, units, slices)
+        layout = FIXED_LAYOUTS.get(kind)
+        if layout is not None and token is not None:
+            fast = self._fixed_rows(kind, header, token, names, units, layout)
             if fast is not None:
                 return fast
         body = _lines(token) if token is not None else []
@@ -411,7 +410,7 @@ class OutputBuilder:
                     break
                 used += 1
                 continue
-            row = fixed_cells(line.text, slices) if slices else None
+            row = fixed_cells(line.text, layout.slices) if layout else None
             if row is None:
                 cells, is_row = row_cells(line.text)
                 if not cells or not is_row:
@@ -426,7 +425,8 @@ class OutputBuilder:
         if not rows:
             return None, rest
         if kind in ("static", "dynamic", "downwash"):
-            self._check_alphas(kind, [row[0] for row in rows], row_lines)
+            alphas, missing = zip(*(row[0] for row in rows))
+            self._check_alphas(kind, alphas, missing, row_lines[0].number)
         columns = {}
         for name, cells in zip(names, zip(*rows)):
             values, missing = zip(*cells)
@@ -438,7 +438,7 @@ class OutputBuilder:
         return Table(kind=kind, index=index, columns=columns, line=header.number), rest
 
     def _fixed_rows(self, kind: str, header: Line, token: Token, names: list[str], units: dict[str, str],
-                    slices: list[slice]) -> tuple[Table | None, list[Line]] | None:
+                    layout: FixedLayout) -> tuple[Table | None, list[Line]] | None:
         """The rows of a fixed-field table decoded column by column from the raw text.
 
         None when the block of rows under the header does not decode in DATCOM's
@@ -448,16 +448,13 @@ class OutputBuilder:
         match = _ROW_BLOCK.match(text)
         if match is None:
             return None
-        texts = match.group(1).split("\n")[:-1]
-        columns = fixed_columns(texts, slices)
+        columns = layout.columns(match.group(1))
         if columns is None:
             return None
         first = token.line + text.count("\n", 0, match.start(1))
-        row_lines = [Line(first + i, row) for i, row in enumerate(texts)]
-        index_values, index_missing = columns[0]
         if kind in ("static", "dynamic", "downwash"):
-            self._check_alphas(kind, list(zip(index_values, index_missing)), row_lines)
-        n = len(texts)
+            self._check_alphas(kind, *columns[0], first)
+        n = len(columns[0][0])
         made = {}
         for name, (values, missing) in zip(names, columns):
             first_only = n > 1 and missing[0] is None and missing.count(Missing.BLANK) == n - 1
@@ -506,6 +503,20 @@ class OutputBuilder:
                       columns=Column(name=axis, unit="deg", values=tuple(deltas),
                                      missing=(None,) * len(deltas)),
                       values=tuple(values), missing=tuple(missing), line=header.number), body[used:]
+
+
+def _fltcon_schedule(groups: str) -> tuple[tuple[float, ...] | None, int | None]:
+    """ALSCHD and NALPHA of echoed $FLTCON groups, read by the card reader (None where not given)."""
+    from ..card import reads_card
+
+    try:
+        card = reads_card(groups)
+    except DatcomError:
+        return None, None
+    fltcon = card.effective()[0].get("FLTCON") if card.cases else None
+    if fltcon is None:
+        return None, None
+    return (tuple(fltcon.ALSCHD) if fltcon.ALSCHD else None), fltcon.NALPHA
 
 
 def _lines(token: Token) -> list[Line]:

@@ -1,0 +1,69 @@
+"""The cell decoder of DATCOM's fixed-field tables, column by column and row by row."""
+
+from __future__ import annotations
+
+import math
+
+import pytest
+
+from datcomkit.output.cells import FixedLayout, Missing, fixed_cells
+
+# Three fields ending in columns 7, 16 and 25: carriage control, then 6, 9 and 9 characters.
+LAYOUT = FixedLayout([7, 16, 25])
+
+
+def rows(*lines: str) -> str:
+    return "".join(line + "\n" for line in lines)
+
+
+def row(*fields: str) -> str:
+    """A row as DATCOM prints it: blank carriage control, each field right-aligned."""
+    return " " + "".join(f"{field:>{width}}" for field, width in zip(fields, (6, 9, 9))).rstrip()
+
+
+def test_plain_numbers_in_every_style():
+    columns = LAYOUT.columns(rows(row("-2.0", ".1234", "5.800-002"),
+                                  row("0.0", "-0.000", "-1.0E+01")))
+    assert columns[0] == ((-2.0, 0.0), (None, None))
+    assert columns[1][0] == (0.1234, -0.0) and math.copysign(1, columns[1][0][1]) == -1
+    assert columns[2] == ((0.058, -10.0), (None, None))
+
+
+def test_a_first_row_value_over_blanks_and_a_repeated_marker():
+    columns = LAYOUT.columns(rows(row("2.0", "NDM", "0.1000"), row("4.0", "NDM"), row("6.0", "NDM")))
+    assert columns[1][1] == (Missing.NDM,) * 3 and all(math.isnan(v) for v in columns[1][0])
+    values, missing = columns[2]
+    assert values[0] == 0.1 and missing == (None, Missing.BLANK, Missing.BLANK)
+    assert all(math.isnan(v) for v in values[1:])  # blank is NaN, never 0
+
+
+def test_a_blank_first_row_with_a_value_below_is_cell_by_cell():
+    values, missing = LAYOUT.columns(rows(row("2.0"), row("4.0", "", "0.2000")))[2]
+    assert missing == (Missing.BLANK, None) and math.isnan(values[0]) and values[1] == 0.2
+
+
+@pytest.mark.parametrize("field, why", [("******", Missing.OVERFLOW), ("NA", Missing.NA),
+                                        ("NaN", Missing.NAN), ("Inf", Missing.INFINITE),
+                                        ("3.40E+38", Missing.UNDEFINED)])
+def test_markers_among_numbers(field, why):
+    values, missing = LAYOUT.columns(rows(row("2.0", field), row("4.0", "1.0000")))[1]
+    assert missing == (why, None) and math.isnan(values[0]) and values[1] == 1.0
+
+
+@pytest.mark.parametrize("block", [
+    rows(row("2.0", "1.0000", "2.0000") + "   TEXT"),  # text past the last field
+    rows(row("2.0", "ALPHA1", "2.0000")),  # a field that is not a cell
+    rows(row("2.0", "1.0000"), row("4.0", "1.0 2.0")),  # two numbers in one field
+])
+def test_lines_that_are_not_rows_of_the_layout(block):
+    assert LAYOUT.columns(block) is None
+
+
+def test_row_and_column_decoding_agree():
+    block = rows(row("2.0", "NDM", "0.1000"), row("4.0", "1.2345"), row("6.0", "******", "-5.0-003"))
+    by_column = LAYOUT.columns(block)
+    by_row = [fixed_cells(line, LAYOUT.slices) for line in block.splitlines()]
+    for j, (values, missing) in enumerate(by_column):
+        assert missing == tuple(row[j][1] for row in by_row)
+        assert [v for v, m in zip(values, missing) if m is None] == [row[j][0] for row in by_row
+                                                                     if row[j][1] is None]

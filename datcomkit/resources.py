@@ -26,16 +26,18 @@ def grammar_text(name: str) -> str:
 
 
 @lru_cache(maxsize=None)
-def lalr_parser(name: str, lexer_callbacks: tuple[tuple[str, Callable[[Any], Any]], ...] = ()) -> lark.Lark:
-    """The LALR parser (contextual lexer) of ``grammars/<name>``, built once per process.
+def lalr_parser(name: str, lexer_callbacks: tuple[tuple[str, Callable[[Any], Any]], ...] = (),
+                lexer: type[lark.lexer.Lexer] | None = None) -> lark.Lark:
+    """The LALR parser of ``grammars/<name>``, built once per process.
 
     ``lexer_callbacks`` pairs a terminal name with a function lark calls on each
-    such token, ignored terminals included (how comments are seen).
+    such token, ignored terminals included (how comments are seen).  ``lexer``:
+    a lexer class of the grammar's own (lark's contextual lexer when None).
     """
     import lark
 
     text = grammar_text(name)
-    return lark.Lark(text, parser="lalr", lexer="contextual", maybe_placeholders=False,
+    return lark.Lark(text, parser="lalr", lexer=lexer or "contextual", maybe_placeholders=False,
                      lexer_callbacks=dict(lexer_callbacks), cache=_parser_cache(name, text, lark.__version__) or False)
 
 

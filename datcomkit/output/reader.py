@@ -20,6 +20,7 @@ from lark.exceptions import UnexpectedInput
 
 from ..errors import DatcomError, Diagnostic, Severity
 from ..resources import lalr_parser
+from .lexer import LandmarkLexer
 from .cells import (FILL, NAN, FixedLayout, Missing, assign, boundaries, fixed_cells,
                     header_centres, row_cells, split_cells)
 from .model import Column, DatcomOutput, FlightCondition, Matrix, OutputCase, Page, Table
@@ -88,7 +89,7 @@ _ERROR_WORDS = ("NOT RUN", "ABORTED", "TERMINATING", "ILLEGAL", "NAMELIST INPUT 
 def parse_output_text(text: str):
     """The lark tree of an output text; :class:`OutputError` when the file's structure is broken."""
     try:
-        return lalr_parser("out.lark").parse(text)
+        return lalr_parser("out.lark", lexer=LandmarkLexer).parse(text)
     except UnexpectedInput as error:
         found = text[error.pos_in_stream:].split("\n", 1)[0].strip() if error.pos_in_stream is not None else ""
         raise OutputError(f"expected {_expected(error)}, found {found[:40]!r}" if found else

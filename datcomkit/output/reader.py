@@ -22,7 +22,7 @@ from ..errors import DatcomError, Diagnostic, Severity
 from ..resources import lalr_parser
 from .lexer import LandmarkLexer
 from .cells import (FILL, NAN, FixedLayout, Missing, assign, boundaries, fixed_cells,
-                    header_centres, row_cells, split_cells)
+                    header_centres, row_cells, split_cells, to_float)
 from .model import Column, DatcomOutput, FlightCondition, Matrix, OutputCase, Page, Table
 
 
@@ -308,7 +308,7 @@ class OutputBuilder:
             for line in text_lines:
                 if "=" in line.text:
                     for name, number in _NAMED_VALUE.findall(line.text, 1):
-                        values.setdefault(" ".join(name.split()), _number(number))
+                        values.setdefault(" ".join(name.split()), to_float(number))
         notes = [" ".join(note[1:].split()) for note in _NOTE_LINE.findall(page_text)]
         values.update(auxiliary_values)
         return Page(title=title, configuration=configuration, heading=tuple(heading[1:]),
@@ -521,8 +521,9 @@ def _fltcon_schedule(groups: str) -> tuple[tuple[float, ...] | None, int | None]
 
 
 def _lines(token: Token) -> list[Line]:
-    text = str(token)
-    return [Line(token.line + i, line) for i, line in enumerate(text.split("\n")[:-1])]
+    texts = str(token).split("\n")
+    texts.pop()  # the token ends with a newline
+    return list(map(Line, range(token.line, token.line + len(texts)), texts))
 
 
 _LABELLED_ROW = re.compile(r"^0 ([A-Z][A-Z0-9 .,()/\-]*?[A-Z.)])\s{2,}(\S.*)$")
@@ -699,12 +700,6 @@ def _units(line: str, bounds: list[float]) -> list[str]:
         column = bisect_left(bounds, centre)
         units[column] = (units[column] + " " + text).strip()
     return units
-
-
-def _number(text: str) -> float:
-    from .cells import to_float
-
-    return to_float(text)
 
 
 def _clean_echo(lines: list[Line]) -> tuple[str, list[Line]]:

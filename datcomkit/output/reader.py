@@ -76,7 +76,7 @@ _NAMED_VALUE = re.compile(rf"((?=[A-Z(]){_NAME_WORD}(?: {_NAME_WORD})*?)[ ]*=[ ]
 _DIMENSIONS = re.compile(r"INPUT DIMENSIONS ARE IN (\w+)\s*, SCALE FACTOR IS\s*([-+.\dE]+)")
 _ECHO_NOTES = ("ERROR IN CARD BELOW", "ERROR(S),THIS CASE NOT RUN")
 # Blank lines, then the block of lines made of nothing but cells (a table's rows).
-_ROW_BLOCK = re.compile(r"(?:[ 0]?[ ]*\n)*((?:[ 0](?=[^\n]*[^ \n])[ 0-9.+\-EeDNAMaIfinty*]*\n)+)")
+_ROW_BLOCK = re.compile(r"(?:[ 0]?[ ]*\n)*((?:[ 0][ ]*[0-9.+\-EeDNAMaIfinty*][ 0-9.+\-EeDNAMaIfinty*]*\n)+)")
 _FLTCON_GROUP = re.compile(r"^ \$FLTCON\b.*?\$", re.M | re.S)
 _NOTE_LINE = re.compile(r"^.[ ]*\*\*\*.*$|^.*NOTE.*$", re.M)  # footnotes and notes of a page
 _ALERT_WORDS = ("ERROR", "WARNING", "ILLEGAL", "NOT RUN", "ABORTED")  # DATCOM's own messages, any case
@@ -116,6 +116,7 @@ class OutputBuilder:
         self.schedule: tuple[float | None, ...] = ()  # the ALSCHD DATCOM runs, as last echoed
         self.last_content_line = len(text.rstrip().split("\n"))
         self.condition_layouts: dict[tuple[str, str, str], tuple[list[float], list[str]]] = {}
+        self.condition_values: dict[tuple[tuple[str, str, str], str], dict] = {}
         self.fltcon_schedules: dict[str, tuple[tuple[float, ...] | None, int | None]] = {}
 
     def error(self, message: str, line: Line | int) -> OutputError:
@@ -132,7 +133,7 @@ class OutputBuilder:
         ends = [child for child in rest if child.data == "job_end"]
         if not case_trees and not orphan_pages:
             raise self.error("no case and no result page: not a DATCOM printed output", 1)
-        for line in front_lines:
+        for line in _alerting(front_lines):
             if not _LEGEND.match(line.text):
                 self._diagnose(line, None, self.diagnostics)
         if not ends:
@@ -180,7 +181,7 @@ class OutputBuilder:
                          after_dimensions: list[Line] = ()) -> OutputCase:
         case_diagnostics: list[Diagnostic] = []
         echo, notes = _clean_echo(echo_lines)
-        for line in notes + list(after_dimensions):
+        for line in _alerting(notes + list(after_dimensions)):
             self._diagnose(line, number, case_diagnostics)
         self._note_schedule(echo)
         deriv_card = _ECHO_DERIV.findall(echo)
@@ -285,10 +286,8 @@ class OutputBuilder:
                 if child.data in ("static_table", "dynamic_table") and unit:
                     deriv = deriv or unit
         page_text = "\n".join(line.text for line in text_lines)
-        upper = page_text.upper()
-        if any(word in upper for word in _ALERT_WORDS):
-            for line in text_lines:
-                self._diagnose(line, case, diagnostics)
+        for line in _alerting(text_lines, page_text):
+            self._diagnose(line, case, diagnostics)
         title = heading[0] if heading else ""
         auxiliary_values: dict[str, float] = {}
         if title == "CONFIGURATION AUXILIARY AND PARTIAL OUTPUT":
@@ -335,13 +334,16 @@ class OutputBuilder:
                 raise self.error(f"unreadable flight-condition header: {error}", number_line) from None
             bounds = boundaries(top + bottom[1:])
             layout = self.condition_layouts[key] = (bounds, _units(units_line.text, bounds))
-        bounds, units = layout
-        cells = assign(split_cells(values_line.text, 1), bounds)
-        if cells is None:
-            raise self.error("the flight-condition values do not fit under their headers", values_line)
-        values = {field: value for field, (value, _) in zip(CONDITION_FIELDS, cells)}
-        condition = FlightCondition(**values, units=dict(zip(CONDITION_FIELDS, units)),
-                                    line=values_line.number)
+        values = self.condition_values.get((key, values_line.text))  # pages repeat their condition
+        if values is None:
+            bounds, units = layout
+            cells = assign(split_cells(values_line.text, 1), bounds)
+            if cells is None:
+                raise self.error("the flight-condition values do not fit under their headers", values_line)
+            values = {field: value for field, (value, _) in zip(CONDITION_FIELDS, cells)}
+            values["units"] = dict(zip(CONDITION_FIELDS, units))
+            self.condition_values[(key, values_line.text)] = values
+        condition = FlightCondition(**values, line=values_line.number)
         return condition, lines[3:]
 
     # ---- tables -------------------------------------------------------------------
@@ -462,8 +464,7 @@ class OutputBuilder:
             made[name] = Column(name=name, unit=units.get(name, "-"), values=values, missing=missing,
                                 first_row_only=first_only)
         index = made.pop(names[0])
-        rest = text[match.end():]
-        rest_lines = [Line(first + n + i, line) for i, line in enumerate(rest.split("\n")[:-1])]
+        rest_lines = _text_lines(text[match.end():], first + n)
         return Table(kind=kind, index=index, columns=made, line=header.number), rest_lines
 
     def _matrix(self, kind: str, name: str, header: Line, body: list[Line],
@@ -520,10 +521,23 @@ def _fltcon_schedule(groups: str) -> tuple[tuple[float, ...] | None, int | None]
     return (tuple(fltcon.ALSCHD) if fltcon.ALSCHD else None), fltcon.NALPHA
 
 
+def _alerting(lines: list[Line], text: str | None = None) -> list[Line]:
+    """The lines holding one of DATCOM's alert words, in any case (``text``: the lines joined, if at hand)."""
+    upper = ("\n".join(line.text for line in lines) if text is None else text).upper()
+    if not any(word in upper for word in _ALERT_WORDS):
+        return []
+    return [line for line in lines if any(word in line.text.upper() for word in _ALERT_WORDS)]
+
+
 def _lines(token: Token) -> list[Line]:
-    texts = str(token).split("\n")
-    texts.pop()  # the token ends with a newline
-    return list(map(Line, range(token.line, token.line + len(texts)), texts))
+    return _text_lines(str(token), token.line)
+
+
+def _text_lines(text: str, first: int) -> list[Line]:
+    """The lines of ``text`` (each ending in a newline), numbered from ``first``."""
+    texts = text.split("\n")
+    texts.pop()
+    return list(map(Line, range(first, first + len(texts)), texts))
 
 
 _LABELLED_ROW = re.compile(r"^0 ([A-Z][A-Z0-9 .,()/\-]*?[A-Z.)])\s{2,}(\S.*)$")

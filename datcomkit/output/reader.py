@@ -69,17 +69,22 @@ CONDITION_FIELDS = ["mach", "altitude", "velocity", "pressure", "temperature", "
 
 _PER = re.compile(r"\(PER (RADIAN|DEGREE)\)")
 # NAME = value on auxiliary and section pages: a name's words are single-spaced and may hold
-# parenthesised parts with "=" in them (CLP(GAMMA=CL=0) =-1.8983E-01).
+# parenthesised parts with "=" in them (CLP(GAMMA=CL=0) =-1.8983E-01).  A name starts where a
+# word starts (the lookbehind: trying from inside each word cost a scan of the rest of it).
 _NAME_WORD = r"(?:[A-Z0-9/*\-.,+]|\([^()]*\))+"
-_NAMED_VALUE = re.compile(rf"((?=[A-Z(]){_NAME_WORD}(?: {_NAME_WORD})*?)[ ]*=[ ]*"
+_NAMED_VALUE = re.compile(rf"((?<![A-Z0-9/*\-.,+])(?=[A-Z(]){_NAME_WORD}(?: {_NAME_WORD})*?)[ ]*=[ ]*"
                           r"([-+]?(?:\d+\.?\d*|\.\d+)(?:[EeDd]?[-+]\d+)?)")
 _DIMENSIONS = re.compile(r"INPUT DIMENSIONS ARE IN (\w+)\s*, SCALE FACTOR IS\s*([-+.\dE]+)")
 _ECHO_NOTES = ("ERROR IN CARD BELOW", "ERROR(S),THIS CASE NOT RUN")
 # Blank lines, then the block of lines made of nothing but cells (a table's rows).
 _ROW_BLOCK = re.compile(r"(?:[ 0]?[ ]*\n)*((?:[ 0][ ]*[0-9.+\-EeDNAMaIfinty*][ 0-9.+\-EeDNAMaIfinty*]*\n)+)")
 _FLTCON_GROUP = re.compile(r"^ \$FLTCON\b.*?\$", re.M | re.S)
-_NOTE_LINE = re.compile(r"^.[ ]*\*\*\*.*$|^.*NOTE.*$", re.M)  # footnotes and notes of a page
+# A page's notes: lines with NOTE in them, and footnotes (*** after the carriage control).
+_NOTE_MARK = re.compile(r"(?:NOTE|\*\*\*)[^\n]*")  # to the end of the line: one match per line
+_FOOTNOTE = re.compile(r".[ ]*\*\*\*")
+_EQUALS = re.compile("=[^\n]*")
 _ALERT_WORDS = ("ERROR", "WARNING", "ILLEGAL", "NOT RUN", "ABORTED")  # DATCOM's own messages, any case
+_ALERT = re.compile(f"(?:{'|'.join(_ALERT_WORDS)})[^\n]*")  # on upper-cased text
 _ECHO_DERIV = re.compile(r"^DERIV (RAD|DEG)", re.M)
 _ECHO_CASEID = re.compile(r"^CASEID(.*)$", re.M)
 _LEGEND = re.compile(r"^(?:0 (?:[A-F] - |ERROR CODES - )|1 +CONERR - INPUT ERROR CHECKING)")
@@ -114,7 +119,7 @@ class OutputBuilder:
         self.deriv = "DEG"
         self.dim = "FT"
         self.schedule: tuple[float | None, ...] = ()  # the ALSCHD DATCOM runs, as last echoed
-        self.last_content_line = len(text.rstrip().split("\n"))
+        self.last_content_line = text.rstrip().count("\n") + 1
         self.condition_layouts: dict[tuple[str, str, str], tuple[list[float], list[str]]] = {}
         self.condition_values: dict[tuple[tuple[str, str, str], str], dict] = {}
         self.fltcon_schedules: dict[str, tuple[tuple[float, ...] | None, int | None]] = {}
@@ -288,6 +293,8 @@ class OutputBuilder:
         page_text = "\n".join(line.text for line in text_lines)
         for line in _alerting(text_lines, page_text):
             self._diagnose(line, case, diagnostics)
+        notes = [" ".join(line.text[1:].split()) for line in _matching_lines(_NOTE_MARK, text_lines, page_text)
+                 if "NOTE" in line.text or _FOOTNOTE.match(line.text)]
         title = heading[0] if heading else ""
         auxiliary_values: dict[str, float] = {}
         if title == "CONFIGURATION AUXILIARY AND PARTIAL OUTPUT":
@@ -298,21 +305,17 @@ class OutputBuilder:
             if table is not None:
                 tables.append(table)
             text_lines = [line for line in text_lines if line not in labels]
-            extra_notes = words
-        else:
-            extra_notes = []
+            page_text = "\n".join(line.text for line in text_lines)
+            notes += words
         configuration = heading[1] if len(heading) > 1 and condition is not None else None
         values: dict[str, float] = {}
-        if "=" in page_text:
-            for line in text_lines:
-                if "=" in line.text:
-                    for name, number in _NAMED_VALUE.findall(line.text, 1):
-                        values.setdefault(" ".join(name.split()), to_float(number))
-        notes = [" ".join(note[1:].split()) for note in _NOTE_LINE.findall(page_text)]
+        for line in _matching_lines(_EQUALS, text_lines, page_text):
+            for name, number in _NAMED_VALUE.findall(" " + line.text[1:]):  # not the carriage control
+                values.setdefault(" ".join(name.split()), to_float(number))
         values.update(auxiliary_values)
         return Page(title=title, configuration=configuration, heading=tuple(heading[1:]),
                     condition=condition, deriv=deriv, tables=tuple(tables), matrices=tuple(matrices),
-                    values=values, notes=tuple(notes + extra_notes), line=banner.line)
+                    values=values, notes=tuple(notes), line=banner.line)
 
     def _conditions(self, tree: Tree) -> tuple[FlightCondition, list[Line]]:
         rule, names, *rest = tree.children
@@ -524,9 +527,24 @@ def _fltcon_schedule(groups: str) -> tuple[tuple[float, ...] | None, int | None]
 def _alerting(lines: list[Line], text: str | None = None) -> list[Line]:
     """The lines holding one of DATCOM's alert words, in any case (``text``: the lines joined, if at hand)."""
     upper = ("\n".join(line.text for line in lines) if text is None else text).upper()
-    if not any(word in upper for word in _ALERT_WORDS):
-        return []
-    return [line for line in lines if any(word in line.text.upper() for word in _ALERT_WORDS)]
+    return _matching_lines(_ALERT, lines, upper)
+
+
+def _matching_lines(pattern: re.Pattern, lines: list[Line], text: str) -> list[Line]:
+    """The lines in which ``pattern`` matches, in order; ``text`` is their texts joined by newlines.
+
+    One search over the whole text instead of one per line: most lines of a page
+    hold no match.
+    """
+    found: list[Line] = []
+    index = position = 0
+    for match in pattern.finditer(text):
+        start = match.start()
+        index += text.count("\n", position, start)
+        position = start
+        if not found or found[-1] is not lines[index]:
+            found.append(lines[index])
+    return found
 
 
 def _lines(token: Token) -> list[Line]:

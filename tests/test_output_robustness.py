@@ -46,3 +46,20 @@ def test_damaged_output_reads_or_raises_output_error(text):
     else:
         assert output.cases  # whatever was read is whole cases of typed tables
     assert time.perf_counter() - start < 5  # generous: a normal read of this file takes ~10 ms
+
+
+def test_a_row_of_another_table_inside_a_fixed_field_table_is_an_error_not_a_hang():
+    # Found by the test above: a static-table row in the section table once made the
+    # fixed-field row pattern try every split of the line into the seven fields.
+    lines = list(LINES)
+    section = next(i for i, line in enumerate(lines) if line.startswith("         0.24000            0.04435"))
+    static = next(line for line in lines if line.startswith("   -0.2    0.048   -0.032    0.0009"))
+    lines[section] = static
+    start = time.perf_counter()
+    try:
+        reads_out("\n".join(lines), source="damaged.out")
+    except OutputError as error:
+        assert "section table does not fit its columns" in str(error) and error.line == section + 1
+    else:
+        raise AssertionError("the foreign row was read as a section row")
+    assert time.perf_counter() - start < 5  # as above: a normal read takes ~10 ms

@@ -168,8 +168,10 @@ class FixedLayout:
         self.slices = field_slices(edges)
         # One row: the carriage control, each field (shorter at the end of a short line),
         # then nothing but blanks.  Anchored per line, so a line with text past the last
-        # field matches nowhere and the count of rows tells.
-        fields = "".join(f"(.{{0,{field.stop - field.start}}})" for field in self.slices)
+        # field matches nowhere and the count of rows tells.  The fields are possessive
+        # (a field takes all it can, as a slice would, and never gives back): otherwise a
+        # line that does not fit is tried with every split of its text into the fields.
+        fields = "".join(f"(.{{0,{field.stop - field.start}}}+)" for field in self.slices)
         self._row = re.compile(rf"^.{fields}[ ]*$", re.M)
 
     def columns(self, block: str) -> list[tuple[tuple[float, ...], tuple[Missing | None, ...]]] | None:

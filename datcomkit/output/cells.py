@@ -189,10 +189,12 @@ class FixedLayout:
             return None
         columns = []
         for texts in zip(*rows):
-            try:
-                values = list(map(float, texts))
-            except ValueError:
-                values = None
+            values = None
+            if texts[-1].strip():  # a blank last cell (a first-row-only column) would only raise
+                try:
+                    values = list(map(float, texts))
+                except ValueError:
+                    pass
             if values is not None:
                 total = sum(values)
                 if total - total == 0.0 and max(map(abs, values)) < FILL:  # all finite, no fill value

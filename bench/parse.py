@@ -33,16 +33,11 @@ def best_of(repeat: int, work) -> float:
     return min(times)
 
 
-def main() -> int:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("corpus", nargs="?", type=Path,
-                        default=Path(__file__).resolve().parents[2] / "shared" / "corpus")
-    parser.add_argument("--repeat", type=int, default=3)
-    args = parser.parse_args()
-    files = outputs(args.corpus)
-    if not files:
-        print(f"no DATCOM outputs under {args.corpus}", file=sys.stderr)
-        return 1
+def measure(files: list[Path], repeat: int) -> tuple[float, float, float]:
+    """(megabytes, best read_out seconds, best baseline seconds) over ``files``, texts in memory.
+
+    Each output is dropped as soon as it is read, as a batch conversion does.
+    """
     texts = [(str(p), p.read_bytes().decode("latin-1")) for p in files]
     megabytes = sum(len(text) for _, text in texts) / 1e6
     reads_out(texts[0][1])  # build the parser once, outside the timing
@@ -55,8 +50,20 @@ def main() -> int:
         for _, text in texts:
             [float(x) for x in NUMBER.findall(text)]
 
-    t_read = best_of(args.repeat, read_all)
-    t_base = best_of(args.repeat, baseline)
+    return megabytes, best_of(repeat, read_all), best_of(repeat, baseline)
+
+
+def main() -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("corpus", nargs="?", type=Path,
+                        default=Path(__file__).resolve().parents[2] / "shared" / "corpus")
+    parser.add_argument("--repeat", type=int, default=5)
+    args = parser.parse_args()
+    files = outputs(args.corpus)
+    if not files:
+        print(f"no DATCOM outputs under {args.corpus}", file=sys.stderr)
+        return 1
+    megabytes, t_read, t_base = measure(files, args.repeat)
     rows = [("read_out", t_read), ("regex + float baseline", t_base)]
     print(f"{len(files)} files, {megabytes:.2f} MB, best of {args.repeat}")
     print(f"{'':<24} {'seconds':>8} {'MB/s':>8}")

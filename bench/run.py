@@ -29,10 +29,9 @@ from pathlib import Path
 REPO = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(REPO / "bench"))
 
-from parse import NUMBER, best_of, outputs  # noqa: E402
+from parse import measure, outputs  # noqa: E402
 
 import datcomkit  # noqa: E402
-from datcomkit.output import reads_out  # noqa: E402
 
 FREYA = REPO / "samples" / "freya.out"
 FREYA_AIRFRAME = REPO / "samples" / "freya.toml"
@@ -70,11 +69,7 @@ def row(name: str, value: str, unit: str, target: str = "", note: str = "") -> t
 
 
 def parse_rows(files: list[Path], repeat: int) -> list[tuple[str, ...]]:
-    texts = [(str(p), p.read_bytes().decode("latin-1")) for p in files]
-    megabytes = sum(len(text) for _, text in texts) / 1e6
-    reads_out(texts[0][1])
-    t_read = best_of(repeat, lambda: [reads_out(text, source=source) for source, text in texts])
-    t_base = best_of(repeat, lambda: [[float(x) for x in NUMBER.findall(text)] for _, text in texts])
+    megabytes, t_read, t_base = measure(files, repeat)
     ratio = t_base / t_read
     return [row("read_out", f"{megabytes / t_read:.1f}", "MB/s", note=f"{len(files)} files, {megabytes:.2f} MB"),
             row("regex + float baseline", f"{megabytes / t_base:.1f}", "MB/s"),
@@ -199,7 +194,7 @@ def main() -> int:
     rows = []
     with tempfile.TemporaryDirectory() as temporary:
         scratch = Path(temporary)
-        rows += parse_rows(files, args.repeat)
+        rows += parse_rows(files, max(args.repeat, 5))
         rows += cold_rows(max(args.repeat, 5), scratch)
         if not args.quick and args.corpus.is_dir():
             rows += corpus_rows(args.corpus, scratch)

@@ -293,3 +293,17 @@ def test_every_corpus_output(path: Path):
             if isinstance(value, np.ndarray) and value.size:
                 assert not np.any(value == 99999.0)
         assert isinstance(case["sref"], float) and not math.isinf(case["sref"])
+
+
+def test_free_air_pages_of_a_ground_effect_run_are_kept():
+    # Citation.out runs $GRNDEF: every static page says "GROUND EFFECTS INCLUDED ...", the first
+    # with "GROUND HEIGHT= FREE AIR" (free-air results), the others at a ground height (Mach
+    # printed as ******, MATLAB's ground-height dimension, left out).  The free-air page is data.
+    cases = datcomimport_file(CORPUS / "published" / "CessnaCitationIIModel550" / "Citation.out")
+    total = cases[2]
+    assert total["case"] == "TOTAL: TOTAL: Citation II Model 550 Aircraft"
+    # Citation.out:3924-3926, the free-air page of case 3: ALPHA -16, -8, -6; CL -1.311, -.637, -.435
+    assert list(total["alpha"][:3]) == [-16.0, -8.0, -6.0]
+    assert list(total["cl"][:3, 0, 0, 0]) == [-1.311, -0.637, -0.435]
+    assert total["cm"][0, 0, 0, 0] == 0.3526  # Citation.out:3924
+    assert all(np.isfinite(case["cl"]).sum() == 20 for case in cases)

@@ -418,7 +418,7 @@ def _alpha_tables(case: OutputCase, kind: str, fields: dict[str, str], grid: _Gr
     out = {field: np.full(shape, math.nan) for field in fields}
     filled: set[tuple[int, int, int]] = set()
     for page, table in case.tables(kind):
-        if _ground_effect(page):
+        if page.in_ground_effect:  # MATLAB's ground-height dimension, left out here
             continue
         cell = grid.locate(page.condition)
         build = _build_index(page, configurations)
@@ -491,11 +491,6 @@ def _matrix_columns(matrix: Matrix, delta: np.ndarray, ndelta: int, positional: 
         return list(range(n))
     columns = _match(matrix.columns.values, delta, ALPHA_TOL) if len(delta) else list(range(n))
     return [j if j is not None and j < ndelta else None for j in columns]
-
-
-def _ground_effect(page: Page) -> bool:
-    """A page of results in ground effect (MATLAB's ground-height dimension, left out here)."""
-    return any("GROUND EFFECT" in line or "GROUND HEIGHT" in line for line in page.heading)
 
 
 def _build_index(page: Page, configurations: list[str]) -> int | None:

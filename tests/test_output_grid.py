@@ -72,3 +72,13 @@ def test_loop_3_full_grid_and_build_configurations():
     assert not np.isnan(grid.array()).any()
     corners = [grid.at(alpha=0, mach=m, alt=a) for m in (0.3, 0.6) for a in (1000.0, 9000.0)]
     assert grid.at(alpha=0, mach=0.45, alt=5000.0) == pytest.approx(sum(corners) / 4, rel=1e-12)
+
+
+@needs_corpus
+def test_pages_at_a_ground_height_are_not_on_the_grid():
+    # Citation.out runs $GRNDEF: the free-air page (GROUND HEIGHT= FREE AIR, Mach .400) and eight
+    # pages at a ground height, whose Mach DATCOM prints as ******.  The grid is the free-air page.
+    case = read_out(CORPUS / "published" / "CessnaCitationIIModel550" / "Citation.out").cases[2]
+    grid = case.grid("CL")
+    assert grid.axes["mach"] == (0.4,) and len(grid.axes["alt"]) == 1
+    assert case.at("CL", alpha=2.0) == 0.373  # Citation.out:3930

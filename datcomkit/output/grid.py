@@ -100,11 +100,12 @@ def case_grid(case: OutputCase, coefficient: str, *, configuration: str | None =
     ``kind`` picks the table or matrix kind when a name occurs in several
     (ALPHA is in every table); ``configuration`` is needed when the case prints
     several (BUILD).  First-row-only derivatives are broadcast over alpha unless
-    ``broadcast`` is False.
+    ``broadcast`` is False.  Pages at a ground height ($GRNDEF, Mach printed as
+    ``******``) are not on this grid; the free-air pages of such a run are.
     """
     found = []
     for page in case.pages:
-        if page.condition is None:
+        if page.condition is None or page.in_ground_effect:
             continue
         for table in page.tables:
             if table.kind in TABLE_KINDS and coefficient in table.columns and kind in (None, table.kind):

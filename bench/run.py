@@ -4,8 +4,9 @@ Usage: python bench/run.py [--corpus DIR] [--repeat N] [--quick]
 
 Figures (targets in brackets):
   parse          read_out MB/s over the corpus, and the regex + float baseline   [>= 0.70x]
-  cold convert   seconds of one `datcomkit convert` process per file, and of
-                 `python -c "import datcomkit"`                                  [<= 0.25 s]
+  cold convert   seconds of one `datcomkit convert` process per file, of
+                 `python -c "import datcomkit"`, and of a process that only starts
+                 the packages convert runs on (the floor under the target)       [<= 0.25 s]
   corpus         the whole corpus converted to all targets, --jobs 1 and --jobs 2
   evaluation     ns per evaluation of all six coefficients: emitted C (gcc -O2),
                  emitted Python, and one JSBSim time step of the same aircraft    [C <= 50 ns]
@@ -86,11 +87,25 @@ def timed(command: list[str], repeat: int, cwd: Path) -> float:
     return statistics.median(times)
 
 
+# The least a conversion must start: the five packages it runs on, one pydantic model
+# validated and one jinja2 template rendered.
+PACKAGES_ONLY = """
+import click, jinja2, lark, numpy, pydantic
+class Model(pydantic.BaseModel):
+    x: int
+Model(x=1)
+jinja2.Environment().from_string("{{ x }}").render(x=1)
+"""
+
+
 def cold_rows(repeat: int, scratch: Path) -> list[tuple[str, ...]]:
+    t_packages = timed([sys.executable, "-c", PACKAGES_ONLY], repeat, scratch)
     t_import = timed([sys.executable, "-c", "import datcomkit"], repeat, scratch)
     t_convert = timed([*CLI, "convert", str(FREYA), "-a", str(FREYA_AIRFRAME), "-o", str(scratch / "cold")],
                       repeat, scratch)
-    return [row("python -c 'import datcomkit'", f"{t_import:.3f}", "s", note=f"median of {repeat}"),
+    return [row("the packages alone", f"{t_packages:.3f}", "s",
+                note="click, jinja2, lark, numpy, pydantic imported, 1 model, 1 template"),
+            row("python -c 'import datcomkit'", f"{t_import:.3f}", "s", note=f"median of {repeat}"),
             row("cold convert freya.out, all targets", f"{t_convert:.3f}", "s", "<= 0.25",
                 "ok" if t_convert <= 0.25 else "MISSED")]
 

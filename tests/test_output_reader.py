@@ -128,6 +128,46 @@ def test_missing_is_never_zero():
     assert dynamic["CLAD"].missing[0] is Missing.NDM and math.isnan(dynamic["CLAD"].values[0])
 
 
+_RAW_NUMBER = re.compile(r"[-+]?(?:\d+\.?\d*|\.\d+)(?:[EeDd]?[-+]\d+)?")
+
+
+def raw_rows_agree(path) -> int:
+    """Rows of the static, dynamic, downwash and symmetric tables of ``path`` checked against the raw text.
+
+    Each table's rows are the lines holding numbers below its header, in order; the
+    numbers printed on such a line (found by a plain regex, every number style of the
+    corpus) must be the row's non-missing cells, in order and exactly.
+    """
+    from datcomkit.output.cells import to_float
+
+    lines = path.read_bytes().decode("latin-1").replace("\r\n", "\n").split("\n")
+    checked = 0
+    for case in read_out(path).cases:
+        for _, table in [(p, t) for p in case.pages for t in p.tables]:
+            if table.kind not in ("static", "dynamic", "downwash", "symmetric"):
+                continue
+            columns = [table.index, *table.columns.values()]
+            j = table.line  # the line after the header (0-based index)
+            for i in range(len(table.index)):
+                while not _RAW_NUMBER.search(lines[j][1:]):
+                    j += 1
+                printed = [to_float(x) for x in _RAW_NUMBER.findall(lines[j][1:])]
+                read = [c.values[i] for c in columns if c.missing[i] is None]
+                assert printed == read, f"{path.name}:{j + 1}: printed {printed}, read {read}"
+                checked += 1
+                j += 1
+    return checked
+
+
+def test_every_number_of_the_sample_tables_is_read_as_printed():
+    assert raw_rows_agree(SAMPLES / "freya.out") == 48  # case 1: static 13, dynamic 13, flap 9; case 2: static 13
+
+
+@needs_corpus
+def test_every_number_of_every_corpus_table_row_is_read_as_printed():
+    assert sum(raw_rows_agree(path) for path in OUTPUTS) == 22813
+
+
 def test_output_serialises_to_json():
     output = read_out(SAMPLES / "ux6.out")
     text = output.model_dump_json()

@@ -159,13 +159,41 @@ def raw_rows_agree(path) -> int:
     return checked
 
 
+def raw_matrix_rows_agree(path) -> int:
+    """Rows of every alpha x deflection matrix of ``path`` checked against the raw text, as above.
+
+    The deflections are the numbers after the header's "="; each row is ALPHA then
+    the cells, DATCOM's 3.40E+38 fill printed where it has no value (read as missing).
+    """
+    from datcomkit.output.cells import FILL, to_float
+
+    lines = path.read_bytes().decode("latin-1").replace("\r\n", "\n").split("\n")
+    checked = 0
+    for case in read_out(path).cases:
+        for matrix in [m for p in case.pages for m in p.matrices]:
+            header = lines[matrix.line - 1]
+            assert [to_float(x) for x in _RAW_NUMBER.findall(header.split("=", 1)[1])] == list(matrix.columns.values)
+            j = matrix.line
+            for i in range(len(matrix.rows)):
+                while not _RAW_NUMBER.search(lines[j][1:]) or lines[j][1:].strip().startswith("ALPHA"):
+                    j += 1
+                printed = [v for v in map(to_float, _RAW_NUMBER.findall(lines[j][1:])) if abs(v) < FILL]
+                read = [matrix.rows.values[i]] + [v for v, m in zip(matrix.values[i], matrix.missing[i]) if m is None]
+                assert printed == read, f"{path.name}:{j + 1}: printed {printed}, read {read}"
+                checked += 1
+                j += 1
+    return checked
+
+
 def test_every_number_of_the_sample_tables_is_read_as_printed():
     assert raw_rows_agree(SAMPLES / "freya.out") == 48  # case 1: static 13, dynamic 13, flap 9; case 2: static 13
+    assert raw_matrix_rows_agree(SAMPLES / "freya.out") == 26  # D(CDI) and the aileron CN, 13 alphas each
 
 
 @needs_corpus
 def test_every_number_of_every_corpus_table_row_is_read_as_printed():
     assert sum(raw_rows_agree(path) for path in OUTPUTS) == 22813
+    assert sum(raw_matrix_rows_agree(path) for path in OUTPUTS) == 2372
 
 
 def test_output_serialises_to_json():

@@ -63,3 +63,14 @@ def test_a_row_of_another_table_inside_a_fixed_field_table_is_an_error_not_a_han
     else:
         raise AssertionError("the foreign row was read as a section row")
     assert time.perf_counter() - start < 5  # as above: a normal read takes ~10 ms
+
+
+def test_a_table_header_right_below_another_reads_as_a_table_without_rows():
+    # Found by the fuzz test above: a duplicated "DELTA =" line (a D(CDI) header with no
+    # body of its own) crashed the reader instead of leaving that header without a matrix.
+    lines = list(LINES)
+    header = next(i for i, line in enumerate(lines) if line.startswith("0       DELTA = -12.0"))
+    lines.insert(header, lines[header])
+    output = reads_out("\n".join(lines), source="damaged.out")
+    matrices = output.cases[0].matrices("induced_drag")
+    assert len(matrices) == 1 and matrices[0][1].line == header + 2  # the second, with the rows

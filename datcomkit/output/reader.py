@@ -380,18 +380,19 @@ class OutputBuilder:
                               | {"ALPHA": "deg", "DELTAT": "deg"})
         if kind == "section_table":
             return self._rows("section", header, body, SECTION_NAMES, {name: "-" for name in SECTION_NAMES})
+        lines = _lines(body) if body is not None else []  # a header right below another has no body
         if kind == "delta_matrix":
             title = next((line.text for line in reversed(before) if "--" in line.text), "")
             for words, matrix_kind, name in DELTA_MATRICES:
                 if words in title:
-                    return self._matrix(matrix_kind, name, header, _lines(body), "DELTA")
+                    return self._matrix(matrix_kind, name, header, lines, "DELTA")
             raise self.error(f"a table over DELTA under an unknown title {title.strip()!r}", header)
         if kind == "control_matrix":
             # STYPE 4 prints CN over this axis, STYPE 5 (CL)ROLL: the title line above says which.
             title = next((line.text for line in reversed(before) if "COEFFICIENT" in line.text), "")
             if "ROLLING" in title:
-                return self._matrix("rolling", "(CL)ROLL", header, _lines(body), "DELTAL-DELTAR")
-            return self._matrix("yawing", "CN", header, _lines(body), "DELTAL-DELTAR")
+                return self._matrix("rolling", "(CL)ROLL", header, lines, "DELTAL-DELTAR")
+            return self._matrix("yawing", "CN", header, lines, "DELTAL-DELTAR")
         raise AssertionError(kind)  # pragma: no cover - the grammar has no other table
 
     def _rows(self, kind: str, header: Line, token: Token | None, names: list[str],

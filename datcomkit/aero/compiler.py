@@ -167,26 +167,41 @@ def _alpha_mach_lookup(name: str, pages, column: str, case: int, source: str | N
         axes, breakpoints = ("alpha", "mach"), (alpha_rad, tuple(float(m) for m in machs))
     values = tuple(float(v) for a in range(len(alpha)) for v in [row[a] for row in rows])
     derivative = name not in ("CL", "CD", "Cm")
-    return Lookup(name=name, axes=axes, breakpoints=breakpoints, values=values,
-                  unit="1/rad" if derivative else "-",
-                  provenance=f"case {case} {column} ({source}:{pages[0][1].line})"
+    return _lookup(name=name, axes=axes, breakpoints=breakpoints, values=values,
+                   unit="1/rad" if derivative else "-",
+                   provenance=f"case {case} {column} ({source}:{pages[0][1].line})"
                   + (f"; {'; '.join(notes)}" if notes else ""))
 
 
 def _delta_lookup(name: str, delta_deg: np.ndarray, values: np.ndarray, provenance: str) -> Lookup:
     order = np.argsort(delta_deg)
-    return Lookup(name=name, axes=("delta",), breakpoints=(tuple(float(d) * DEG for d in delta_deg[order]),),
-                  values=tuple(float(v) for v in values[order]), provenance=provenance)
+    return _lookup(name=name, axes=("delta",), breakpoints=(tuple(float(d) * DEG for d in delta_deg[order]),),
+                   values=tuple(float(v) for v in values[order]), provenance=provenance)
 
 
 def _alpha_delta_lookup(name: str, alpha_deg: np.ndarray, delta_deg: np.ndarray, grid: np.ndarray,
                         provenance: str) -> Lookup:
     order = np.argsort(delta_deg)
     grid = grid[:, order]
-    return Lookup(name=name, axes=("alpha", "delta"),
-                  breakpoints=(tuple(float(a) * DEG for a in alpha_deg),
-                               tuple(float(d) * DEG for d in delta_deg[order])),
-                  values=tuple(float(v) for v in grid.ravel()), provenance=provenance)
+    return _lookup(name=name, axes=("alpha", "delta"),
+                   breakpoints=(tuple(float(a) * DEG for a in alpha_deg),
+                                tuple(float(d) * DEG for d in delta_deg[order])),
+                   values=tuple(float(v) for v in grid.ravel()), provenance=provenance)
+
+
+def _lookup(**fields) -> Lookup:
+    """A :class:`Lookup` whose breakpoints increase strictly on every axis, else :class:`CompileError`.
+
+    Every target interpolates by bisection over increasing breakpoints; a value
+    printed twice or out of order (a damaged file the reader let through) would
+    make them pick a wrong segment or divide by zero.
+    """
+    for axis, points in zip(fields["axes"], fields["breakpoints"]):
+        if any(not b > a for a, b in zip(points, points[1:])):
+            shown = [round(p / DEG, 6) if axis in ("alpha", "delta") else p for p in points]
+            raise CompileError(f"{fields['name']}: the {axis} values {shown} do not increase strictly "
+                               f"({fields['provenance']}): a row printed twice or out of order")
+    return Lookup(**fields)
 
 
 def _device_case(output: DatcomOutput, number: int | None, kind: str, reference: Page,

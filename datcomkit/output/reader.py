@@ -20,6 +20,7 @@ from lark.exceptions import UnexpectedInput
 
 from ..errors import DatcomError, Diagnostic, Severity
 from ..resources import lalr_parser
+from ..units import PRINTED_UNITS
 from .lexer import LandmarkLexer
 from .cells import (FILL, NAN, FixedLayout, Missing, assign, boundaries, fixed_cells,
                     header_centres, row_cells, split_cells, to_float)
@@ -224,13 +225,14 @@ class OutputBuilder:
         count = nalpha if nalpha is not None else len(alphas)
         self.schedule = tuple((alphas + [None] * count)[:count])
 
-    def _check_alphas(self, kind: str, alphas: tuple[float, ...], missing: tuple[Missing | None, ...],
+    def _check_alphas(self, what: str, alphas: tuple[float, ...], missing: tuple[Missing | None, ...],
                       first_line: int) -> None:
         """A table's ALPHA rows must be the case's schedule, in order, from its first angle.
 
         DATCOM may stop early (supersonic methods cover fewer angles), so a shorter
         table is fine unless the file ends there; a row out of the schedule is not.
-        The rows are consecutive lines from ``first_line``.
+        The rows are consecutive lines from ``first_line``; ``what`` names the table
+        in messages ("static table", "D(CDI) matrix").
         """
         schedule = self.schedule
         if not schedule:
@@ -239,12 +241,12 @@ class OutputBuilder:
             expected = schedule[i] if i < len(schedule) else None
             if i >= len(schedule) or (why is None and expected is not None
                                       and abs(alpha - expected) > 0.0051 + 1e-9 * abs(expected)):
-                raise self.error(f"the {kind} table's row {i + 1} is ALPHA={alpha:g} but the case's "
+                raise self.error(f"the {what}'s row {i + 1} is ALPHA={alpha:g} but the case's "
                                  f"schedule has {expected if expected is not None else 'no angle'} "
                                  "there: a row is missing or the table is garbled", first_line + i)
         last = first_line + len(alphas) - 1
         if len(alphas) < len(schedule) and last >= self.last_content_line:
-            raise self.error(f"the {kind} table has {len(alphas)} of the case's {len(schedule)} "
+            raise self.error(f"the {what} has {len(alphas)} of the case's {len(schedule)} "
                              "angles of attack and the file ends there: it is cut", last)
 
     def _diagnose(self, line: Line, case: int | None, out: list[Diagnostic]) -> None:
@@ -336,7 +338,12 @@ class OutputBuilder:
             except ValueError as error:
                 raise self.error(f"unreadable flight-condition header: {error}", number_line) from None
             bounds = boundaries(top + bottom[1:])
-            layout = self.condition_layouts[key] = (bounds, _units(units_line.text, bounds))
+            units = _units(units_line.text, bounds)
+            unknown = [unit for unit in units if " ".join(unit.split()) not in PRINTED_UNITS]
+            if unknown:
+                raise self.error(f"the flight-condition units line holds {unknown[0]!r}, not a unit DATCOM "
+                                 "prints: the header is garbled", units_line)
+            layout = self.condition_layouts[key] = (bounds, units)
         values = self.condition_values.get((key, values_line.text))  # pages repeat their condition
         if values is None:
             bounds, units = layout
@@ -433,7 +440,7 @@ class OutputBuilder:
             return None, rest
         if kind in ("static", "dynamic", "downwash"):
             alphas, missing = zip(*(row[0] for row in rows))
-            self._check_alphas(kind, alphas, missing, row_lines[0].number)
+            self._check_alphas(f"{kind} table", alphas, missing, row_lines[0].number)
         columns = {}
         for name, cells in zip(names, zip(*rows)):
             values, missing = zip(*cells)
@@ -460,7 +467,7 @@ class OutputBuilder:
             return None
         first = token.line + text.count("\n", 0, match.start(1))
         if kind in ("static", "dynamic", "downwash"):
-            self._check_alphas(kind, *columns[0], first)
+            self._check_alphas(f"{kind} table", *columns[0], first)
         n = len(columns[0][0])
         made = {}
         for name, (values, missing) in zip(names, columns):
@@ -496,6 +503,8 @@ class OutputBuilder:
             if len(cells) - 1 > len(deltas):
                 raise self.error(f"a row of the {kind} matrix has {len(cells) - 1} values for "
                                  f"{len(deltas)} deflections", line)
+            if not rows:
+                first_row = line.number
             rows.append(cells[0][0])
             filled = cells[1:] + [(NAN, Missing.BLANK, 0.0)] * (len(deltas) - len(cells) + 1)
             values.append(tuple(cell[0] for cell in filled))
@@ -503,6 +512,7 @@ class OutputBuilder:
             used += 1
         if not rows:
             return None, body[used:]
+        self._check_alphas(f"{name} matrix", tuple(rows), (None,) * len(rows), first_row)
         return Matrix(kind=kind, name=name, unit="-",
                       rows=Column(name="ALPHA", unit="deg", values=tuple(rows),
                                   missing=(None,) * len(rows)),

@@ -20,6 +20,7 @@ import math
 import re
 
 from ..aero.model import TERMS, AeroModel
+from . import EmitError
 from .base import banner_lines, comment_text, environment, identifier
 
 # Which control deflection feeds the "delta" axis of a term (the reference passes 0.0 otherwise).
@@ -33,10 +34,10 @@ def c_double(value: float) -> str:
     """``value`` as a C double literal that reads back to the same double (finite values only)."""
     x = float(value)
     if not math.isfinite(x):
-        raise ValueError(f"{value!r} has no C double literal: the model must be finite")
+        raise EmitError(f"{value!r} has no C double literal: the model must be finite")
     text = repr(x)  # e.g. "0.271", "-2.0", "1e-05", "1.5e+300": each a valid C99 floating constant
     if not re.fullmatch(r"-?(\d+\.\d*|\d+(\.\d*)?e[+-]?\d+)", text):  # pragma: no cover - repr's grammar
-        raise ValueError(f"unexpected float repr {text!r}")
+        raise EmitError(f"unexpected float repr {text!r}")
     return text
 
 
@@ -54,12 +55,12 @@ def _table(term: str, lookup, axes_seen: dict[tuple[str, tuple[float, ...]], int
     """The C data of one term; its axes are registered in ``axes_seen`` (one segment search per axis)."""
     axes = list(lookup.axes)
     if len(axes) not in (1, 2) or len(lookup.breakpoints) != len(axes):
-        raise ValueError(f"term {term}: the C target supports lookups over one or two axes, not {axes}")
+        raise EmitError(f"term {term}: the C target supports lookups over one or two axes, not {axes}")
     sizes = [len(b) for b in lookup.breakpoints]
     if min(sizes) < 1 or len(lookup.values) != math.prod(sizes):
-        raise ValueError(f"term {term}: {len(lookup.values)} values do not fill breakpoints of sizes {sizes}")
+        raise EmitError(f"term {term}: {len(lookup.values)} values do not fill breakpoints of sizes {sizes}")
     if any(axis not in ("alpha", "mach", "delta") for axis in axes):
-        raise ValueError(f"term {term}: unknown axis in {axes}")
+        raise EmitError(f"term {term}: unknown axis in {axes}")
     arguments = [_COORDINATE.get(axis) or _DELTA.get(term, "0.0") for axis in axes]
     numbers = [axes_seen.setdefault((argument, tuple(b)), len(axes_seen))
                for argument, b in zip(arguments, lookup.breakpoints)]

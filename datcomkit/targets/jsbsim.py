@@ -70,6 +70,7 @@ import re
 
 from ..aero.model import TERMS, AeroModel, Lookup
 from ..units import FOOT, POUND_MASS, STANDARD_GRAVITY
+from . import EmitError
 from .base import banner_lines, comment_text, environment, identifier
 
 FT = FOOT  # m
@@ -127,13 +128,13 @@ def number(value: float) -> str:
     """``value`` as a number JSBSim reads back to the same double (finite values only)."""
     x = float(value)
     if not math.isfinite(x):
-        raise ValueError(f"{value!r} cannot be written for JSBSim: the model must be finite")
+        raise EmitError(f"{value!r} cannot be written for JSBSim: the model must be finite")
     return repr(x)
 
 
 def _increasing(term: str, axis: str, xs: tuple[float, ...]) -> None:
     if any(not b > a for a, b in itertools.pairwise(xs)):
-        raise ValueError(f"term {term}: the {axis} breakpoints {list(xs)} are not strictly increasing, "
+        raise EmitError(f"term {term}: the {axis} breakpoints {list(xs)} are not strictly increasing, "
                          "which a JSBSim table requires")
 
 
@@ -144,9 +145,9 @@ def _variable(term: str, axis: str) -> str:
         return MACH
     if axis == "delta":
         if term not in _DEVICE:
-            raise ValueError(f"term {term}: no control deflection is known for its delta axis")
+            raise EmitError(f"term {term}: no control deflection is known for its delta axis")
         return _DEVICE[term]
-    raise ValueError(f"term {term}: unknown axis {axis!r}")
+    raise EmitError(f"term {term}: unknown axis {axis!r}")
 
 
 def _table(term: str, lookup: Lookup) -> dict:
@@ -154,9 +155,9 @@ def _table(term: str, lookup: Lookup) -> dict:
     axes = tuple(lookup.axes)
     sizes = [len(b) for b in lookup.breakpoints]
     if len(axes) not in (1, 2) or len(lookup.breakpoints) != len(axes):
-        raise ValueError(f"term {term}: the JSBSim target supports lookups over one or two axes, not {axes}")
+        raise EmitError(f"term {term}: the JSBSim target supports lookups over one or two axes, not {axes}")
     if min(sizes) < 1 or len(lookup.values) != math.prod(sizes):
-        raise ValueError(f"term {term}: {len(lookup.values)} values do not fill breakpoints of sizes {sizes}")
+        raise EmitError(f"term {term}: {len(lookup.values)} values do not fill breakpoints of sizes {sizes}")
     for axis, xs in zip(axes, lookup.breakpoints):
         _increasing(term, axis, xs)
     values = [number(v) for v in lookup.values]
@@ -213,7 +214,7 @@ def emit_jsbsim(model: AeroModel) -> dict[str, str]:
     for value, what in ((model.S, "S"), (model.cbar, "cbar"), (model.b, "b"), (model.mass.mass, "mass"),
                         (model.mass.Ix, "Ix"), (model.mass.Iy, "Iy"), (model.mass.Iz, "Iz")):
         if not (math.isfinite(value) and value > 0.0):
-            raise ValueError(f"{what} = {value!r}: JSBSim needs a positive, finite value")
+            raise EmitError(f"{what} = {value!r}: JSBSim needs a positive, finite value")
     weight_lbf = model.mass.mass / LB  # lbs mass; JSBSim's weight in lbf at standard gravity
     context = {
         "banner": banner_lines(model, "jsbsim"),

@@ -1,0 +1,68 @@
+"""Damaged outputs through the whole path: read, compile, emit every target, or a DatcomError."""
+
+from __future__ import annotations
+
+import pytest
+from hypothesis import HealthCheck, given, settings
+
+import datcomkit
+from datcomkit.aero.compiler import CompileError
+from datcomkit.errors import DatcomError
+from datcomkit.output import OutputError, read_out, reads_out
+from datcomkit.targets import TARGETS
+from tests.conftest import SAMPLES
+from tests.test_output_robustness import LINES, damaged
+
+AIRFRAME = SAMPLES / "freya.toml"
+
+
+@settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(damaged())
+def test_what_reads_compiles_and_emits_or_raises_a_datcom_error(text):
+    # Found by this test: a units line replaced by values (KeyError in the SI view), and a row
+    # printed twice in a matrix (a ValueError in the JSBSim target).  Both are DatcomErrors now.
+    try:
+        output = reads_out(text, source="damaged.out")
+    except OutputError:
+        return
+    try:
+        model = datcomkit.compile(output, airframe=AIRFRAME)
+    except DatcomError:
+        return
+    for target in TARGETS:
+        try:
+            files = datcomkit.emit(model, target)
+        except DatcomError:
+            continue
+        assert files and all(isinstance(text, str) and text for text in files.values())
+
+
+def test_a_row_printed_twice_in_a_matrix_is_an_output_error():
+    lines = list(LINES)
+    row = next(i for i, line in enumerate(lines) if line.startswith("    -0.2        4.03E-03"))  # D(CDI)
+    lines.insert(row, lines[row])
+    with pytest.raises(OutputError, match=r"damaged.out:\d+:1: the D\(CDI\) matrix's row 2 is ALPHA=-0.2"):
+        reads_out("\n".join(lines), source="damaged.out")
+
+
+def test_a_units_line_that_holds_no_units_is_an_output_error():
+    lines = list(LINES)
+    units = next(i for i, line in enumerate(lines) if line.lstrip().startswith("M        M/SEC"))
+    lines[units] = lines[units + 1]  # the values row in place of the units
+    with pytest.raises(OutputError, match=f"damaged.out:{units + 1}:1: the flight-condition units line"):
+        reads_out("\n".join(lines), source="damaged.out")
+
+
+def test_breakpoints_that_do_not_increase_are_a_compile_error():
+    output = read_out(SAMPLES / "freya.out")
+    case = output.cases[0]
+    page = next(page for page in case.pages if page.table("static") is not None)
+    static = page.table("static")
+    alphas = list(static.index.values)
+    alphas[1] = alphas[0]  # a row printed twice, as a hand-made or merged output might hold
+    bad = static.model_copy(update={"index": static.index.model_copy(update={"values": tuple(alphas)})})
+    pages = tuple(p.model_copy(update={"tables": tuple(bad if t is static else t for t in p.tables)})
+                  if p is page else p for p in case.pages)
+    broken = output.model_copy(update={"cases": (case.model_copy(update={"pages": pages}),) + output.cases[1:]})
+    with pytest.raises(CompileError, match="the alpha values .* do not increase strictly"):
+        datcomkit.compile(broken)

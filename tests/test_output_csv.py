@@ -560,3 +560,63 @@ def test_truncated_citation_lfi_raises(keep):
     with pytest.raises(OutputError, match="found the end of the file: the lfi is cut") as caught:
         reads_lfi("\n".join(lines[:keep]) + "\n", source="cut.lfi")
     assert caught.value.line == keep + 1
+
+
+def _damaged_lines(path_name: str):
+    """A strategy of DATCOM+ files from the corpus with lines deleted, repeated, garbled, swapped or cut."""
+    from hypothesis import strategies as st
+
+    lines = (CORPUS / "published" / "pydatcom_old_SenecaII_csv_lfi" / path_name).read_text(
+        encoding="latin-1").split("\n") if CORPUS.is_dir() else [""]
+
+    @st.composite
+    def damaged(draw) -> str:
+        out = list(lines)
+        for _ in range(draw(st.integers(1, 4))):
+            if len(out) < 2:
+                break
+            action = draw(st.sampled_from(["delete", "duplicate", "garble", "cut", "swap", "character"]))
+            i = draw(st.integers(0, len(out) - 1))
+            if action == "delete":
+                del out[i]
+            elif action == "duplicate":
+                out.insert(i, out[i])
+            elif action == "garble":
+                out[i] = draw(st.text(alphabet=st.characters(max_codepoint=255), max_size=80))
+            elif action == "cut":
+                out = out[: max(i, 1)]
+            elif action == "character":
+                k = draw(st.integers(0, max(len(out[i]) - 1, 0)))
+                out[i] = out[i][:k] + draw(st.sampled_from([",", ";", "NaN", "x", "", "-", "E"])) + out[i][k + 1:]
+            else:
+                j = draw(st.integers(0, len(out) - 1))
+                out[i], out[j] = out[j], out[i]
+        return "\n".join(out)
+
+    return damaged()
+
+
+def _reads_or_raises(reader, text: str) -> None:
+    import time
+
+    start = time.perf_counter()
+    try:
+        output = reader(text, source="damaged")
+    except DatcomError as error:
+        assert str(error).startswith("damaged")
+    else:
+        assert output.cases
+    assert time.perf_counter() - start < 5  # generous: these files read in a few ms
+
+
+@needs_corpus
+@pytest.mark.parametrize("name, reader", [("SenecaII.csv", reads_csv), ("SenecaII.lfi", reads_lfi)])
+def test_damaged_datcom_plus_files_read_or_raise_a_datcom_error(name, reader):
+    from hypothesis import HealthCheck, given, settings
+
+    @settings(max_examples=100, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+    @given(_damaged_lines(name))
+    def check(text):
+        _reads_or_raises(reader, text)
+
+    check()

@@ -97,6 +97,9 @@ def test_user_values_override_datcom():
     assert c.values["CLq"].provenance.source == "broadcast"
 
 
+MASS = "[mass]\nmass_kg = 1\nIx_kg_m2 = 1\nIy_kg_m2 = 1\nIz_kg_m2 = 1\n"
+
+
 @pytest.mark.parametrize(("text", "message"), [
     ("[flight]\nairspeed_m_s = 10\n", "mass: Field required"),
     ("[mass]\nmass_kg = 1\nIx_kg_m2 = 1\nIy_kg_m2 = 1\nIz_kg_m2 = 1\n[flight]\nairspeed_m_s = 10\n"
@@ -105,6 +108,15 @@ def test_user_values_override_datcom():
      "[coefficients]\nClP = 1\n", "unknown coefficient(s): ClP (did you mean Clp?)"),
     ("[mass]\nmass_kg = -1\n", "mass.mass_kg: Input should be greater than 0"),
     ("not = [toml", "not valid TOML"),
+    # numbers are TOML numbers, finite: no nan/inf, no strings or booleans standing in for them
+    (MASS + "[flight]\nairspeed_m_s = inf\n", "flight.airspeed_m_s: Input should be a finite number"),
+    (MASS + "[flight]\nairspeed_m_s = 10\naltitude_m = nan\n", "flight.altitude_m: Input should be a finite"),
+    (MASS + "[flight]\nairspeed_m_s = \"10\"\n", "flight.airspeed_m_s: Input should be a valid number"),
+    (MASS + "[flight]\nairspeed_m_s = true\n", "flight.airspeed_m_s: Input should be a valid number"),
+    (MASS + "[flight]\nairspeed_m_s = 10\nalpha0_deg = \"2\"\n",
+     "alpha0_deg must be a finite number of degrees, not '2'"),
+    (MASS + "[flight]\nairspeed_m_s = 10\nalpha0_deg = nan\n", "alpha0_deg must be a finite number of degrees"),
+    (MASS + "[flight]\nairspeed_m_s = 10\n[coefficients]\nCLa = inf\n", "coefficients.CLa: Input should be a finite"),
 ])
 def test_airframe_errors(text, message):
     with pytest.raises(AirframeError, match=message.replace("(", r"\(").replace(")", r"\)").replace(

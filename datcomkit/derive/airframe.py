@@ -16,6 +16,8 @@ Sections (all but ``[mass]`` and ``[flight]`` optional)::
                    per radian; they override DATCOM's (provenance "user")
 
 Coefficient names are case sensitive: ``CL...`` is lift, ``Cl...`` rolling moment.
+Values are TOML numbers and finite: ``nan``, ``inf``, ``"2.5"`` or ``true`` in place of a
+number are errors, not read as some number.
 """
 
 from __future__ import annotations
@@ -25,7 +27,7 @@ import tomllib
 from pathlib import Path
 from typing import Any
 
-from pydantic import Field, ValidationError, model_validator
+from pydantic import ConfigDict, Field, ValidationError, model_validator
 
 from ..base import Frozen
 from ..errors import DatcomError
@@ -47,7 +49,13 @@ class AirframeError(DatcomError):
     """An airframe file that is missing a value or holds an impossible one."""
 
 
-class Mass(Frozen):
+class _Finite(Frozen):
+    """A part of an airframe file: numbers are TOML numbers (not strings or booleans) and finite."""
+
+    model_config = ConfigDict(allow_inf_nan=False, strict=True)
+
+
+class Mass(_Finite):
     """Mass [kg] and inertia about the body axes through the CG [kg m^2]."""
 
     mass: float = Field(alias="mass_kg", gt=0)
@@ -57,7 +65,7 @@ class Mass(Frozen):
     Ixz: float = Field(0.0, alias="Ixz_kg_m2")
 
 
-class Reference(Frozen):
+class Reference(_Finite):
     """Reference area [m^2], chord [m], span [m] and CG station [m]; None: from DATCOM."""
 
     S: float | None = Field(None, alias="S_m2", gt=0)
@@ -73,11 +81,14 @@ def _angles(data: dict[str, Any], names: tuple[str, ...]) -> dict[str, Any]:
         if f"{name}_deg" in data:
             if f"{name}_rad" in data:
                 raise ValueError(f"give {name}_rad or {name}_deg, not both")
-            data[f"{name}_rad"] = math.radians(data.pop(f"{name}_deg"))
+            degrees = data.pop(f"{name}_deg")
+            if isinstance(degrees, bool) or not isinstance(degrees, (int, float)) or not math.isfinite(degrees):
+                raise ValueError(f"{name}_deg must be a finite number of degrees, not {degrees!r}")
+            data[f"{name}_rad"] = math.radians(degrees)
     return data
 
 
-class Flight(Frozen):
+class Flight(_Finite):
     """The trim / flight condition the model is linearised about (SI, radians)."""
 
     airspeed: float = Field(alias="airspeed_m_s", gt=0)
@@ -113,7 +124,7 @@ class Flight(Frozen):
         return self.theta0 if self.theta0 is not None else self.alpha
 
 
-class Propulsion(Frozen):
+class Propulsion(_Finite):
     """Seed 000's propeller model: X_u gets -rho*S_prop*C_prop*u/m, X_dT = rho*S_prop*C_prop*k^2*dT/m."""
 
     S_prop_C_prop: float | None = Field(None, alias="S_prop_C_prop_m2", ge=0)
@@ -143,7 +154,7 @@ class Propulsion(Frozen):
         return 0.0
 
 
-class Airframe(Frozen):
+class Airframe(_Finite):
     """An airframe file, validated (see the module docstring for the keys and units)."""
 
     name: str = "airframe"

@@ -8,6 +8,7 @@ inside the commands, so ``datcomkit --help`` starts fast.
 
 from __future__ import annotations
 
+import math
 import sys
 
 import click
@@ -61,8 +62,6 @@ def show(ctx: click.Context, file: str, notes: bool, completed_alpha: float | No
     from .convert import looks_like_output
 
     if looks_like_output(file):
-        import math
-
         from .derive.coefficients import complete
         from .output import read_out
         from .output.text import format_output
@@ -184,6 +183,9 @@ def _map(function, work: list[tuple], jobs: int) -> list:
         return list(results)
 
 
+MAX_POINTS = 100_000  # of a START:STOP:STEP range
+
+
 def _values(text: str | None, what: str) -> list[float] | None:
     """``"5"`` -> [5.0]; ``"0:10:2"`` -> [0, 2, ..., 10] (the stop included when it falls on a step)."""
     if text is None:
@@ -192,14 +194,19 @@ def _values(text: str | None, what: str) -> list[float] | None:
         parts = [float(x) for x in text.split(":")]
     except ValueError:
         raise click.BadParameter(f"{text!r}: give a number or START:STOP:STEP", param_hint=what) from None
+    if not all(math.isfinite(x) for x in parts):
+        raise click.BadParameter(f"{text!r}: the numbers must be finite", param_hint=what)
     if len(parts) == 1:
         return parts
     if len(parts) != 3 or parts[2] <= 0 or parts[1] < parts[0]:
         raise click.BadParameter(f"{text!r}: give START:STOP:STEP with STOP >= START and STEP > 0",
                                  param_hint=what)
     start, stop, step = parts
-    count = int((stop - start) / step + 1e-9) + 1
-    return [start + k * step for k in range(count)]
+    count = (stop - start) / step + 1e-9
+    if count >= MAX_POINTS:
+        raise click.BadParameter(f"{text!r}: {count:.3g} points; a range gives at most {MAX_POINTS}",
+                                 param_hint=what)
+    return [start + k * step for k in range(int(count) + 1)]
 
 
 @main.command()
@@ -222,7 +229,6 @@ def query(ctx: click.Context, file: str, coefficient: str, alpha: str | None, de
     prints one row per point.
     """
     import json
-    import math
 
     from .output import read_out
     from .output.query import QueryError

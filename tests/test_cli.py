@@ -212,6 +212,12 @@ def test_query_errors_say_what_to_do():
     assert "no case prints XYZ" in run("query", out, "XYZ", "--alpha", "1").output
     assert "case 2 prints no D(CL)" in run("query", out, "D(CL)", "--delta", "3", "--case", "2").output
     assert run("query", out, "CL").exit_code == 2 and run("query", out, "CL", "--alpha", "5:1:1").exit_code == 2
+    # not a number of the grid: usage errors, not an internal error (nan once indexed past the table)
+    for value in ("nan", "inf", "-inf", "0:1e309:1"):
+        result = run("query", out, "CL", "--alpha", value)
+        assert result.exit_code == 2 and "the numbers must be finite" in result.output
+    result = run("query", out, "CL", "--alpha", "0:1e6:1")
+    assert result.exit_code == 2 and "a range gives at most 100000" in result.output
 
 
 def test_check_lists_diagnostics_and_fails_on_errors(tmp_path):

@@ -82,3 +82,11 @@ def test_pages_at_a_ground_height_are_not_on_the_grid():
     grid = case.grid("CL")
     assert grid.axes["mach"] == (0.4,) and len(grid.axes["alt"]) == 1
     assert case.at("CL", alpha=2.0) == 0.373  # Citation.out:3930
+
+
+def test_a_coordinate_that_is_not_finite_is_a_query_error(freya_case):
+    for value in (math.nan, math.inf):
+        with pytest.raises(QueryError, match="is not a finite number"):
+            freya_case.at("CL", alpha=value, clamp=True)
+        with pytest.raises(QueryError, match="is not a finite number"):
+            freya_case.tables("static")[0][1].at("CL", value, clamp=True)

@@ -70,6 +70,8 @@ class Grid(Data):
 
 
 def _bracket(values: np.ndarray, x: float, clamp: bool, axis: str, name: str) -> list[tuple[int, float]]:
+    if not math.isfinite(x):
+        raise QueryError(f"{axis}={x} is not a finite number")
     order = np.argsort(values)
     xs = values[order]
     if x < xs[0] or x > xs[-1]:

@@ -23,6 +23,8 @@ def interpolate_1d(x: np.ndarray, y: np.ndarray, x0: float, *, clamp: bool = Fal
     """
     if len(x) == 0:
         raise QueryError(f"{what} has no rows")
+    if not math.isfinite(x0):
+        raise QueryError(f"{axis}={x0} is not a finite number")
     if x0 < x[0] or x0 > x[-1]:
         if not clamp:
             raise QueryError(f"{axis}={x0:g} is outside the rows of {what} ({x[0]:g} to {x[-1]:g}); "

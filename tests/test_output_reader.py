@@ -237,3 +237,28 @@ def test_a_file_cut_between_pages_reads_with_a_warning():
 
 def test_crlf_and_lf_read_the_same():
     assert reads_out(FREYA.replace("\n", "\r\n")) == reads_out(FREYA)
+
+
+@pytest.mark.parametrize(("group", "kept"), [
+    (" $FLTCON NMACH=1.0, MACH(1)=.04, NALT=1., ALT(1)=150., NALPHA=13.0,\n"
+     "    ALSCHD(1)=-0.2,0.0,1.0,2.0,4.0,6.0,8.0,10.0,12.0,14.0,16.0,18.0,20.0$",
+     " $FLTCON NALPHA=13.0,\n    ALSCHD(1)=-0.2,0.0,1.0,2.0,4.0,6.0,8.0,10.0,12.0,14.0,16.0,18.0,20.0$"),
+    # ark_for005 gives the schedule under ALSCHD's synonym ALPHA, with a trailing comma
+    (" $FLTCON NMACH=1.0,MACH(1)=.1,ALT(1)=0.,NALPHA=13.0,\n   ALPHA(1)=-2.,0.,2.,5.,$",
+     " $FLTCON NALPHA=13.0,\n    ALPHA(1)=-2.,0.,2.,5.$"),
+    (" $FLTCON NALPHA=3.,ALSCHD(1)=3*2.0$", " $FLTCON NALPHA=3.,\n    ALSCHD(1)=3*2.0$"),  # a repeat
+    (" $FLTCON WT=5.5701$", ""),  # nothing of the schedule: not read at all
+])
+def test_the_schedule_is_read_from_its_own_assignments(group, kept):
+    from datcomkit.output.reader import _schedule_group
+
+    assert _schedule_group(group) == kept
+    if kept:
+        fltcon = read_card_text(kept).cases[0].namelists[0]
+        assert fltcon.NALPHA is not None and fltcon.ALSCHD
+
+
+def read_card_text(text: str):
+    from datcomkit.card import reads_card
+
+    return reads_card(text + "\n")

@@ -13,6 +13,7 @@ output (empty, truncated, cut inside a table, garbage) raises
 from __future__ import annotations
 
 import re
+from functools import lru_cache
 from typing import NamedTuple
 
 from lark import Token, Tree
@@ -212,7 +213,8 @@ class OutputBuilder:
 
     def _note_schedule(self, echo: str) -> None:
         """Follow the angle-of-attack schedule through the echoed $FLTCON groups (SAVE-merged)."""
-        groups = _FLTCON_GROUP.findall(echo)
+        groups = [_schedule_group(group) for group in _FLTCON_GROUP.findall(echo)]
+        groups = [group for group in groups if group]
         if not groups:
             return
         text = "\n".join(groups) + "\n"
@@ -519,6 +521,36 @@ class OutputBuilder:
                       columns=Column(name=axis, unit="deg", values=tuple(deltas),
                                      missing=(None,) * len(deltas)),
                       values=tuple(values), missing=tuple(missing), line=header.number), body[used:]
+
+
+# Where an assignment starts in a namelist group: a name (and subscript) then "=".  Values are
+# numbers and logicals, which hold no "=".
+_ASSIGNMENT = re.compile(r"(?<![A-Z0-9.])([A-Z][A-Z0-9]*)[ ]*(?:\([ ]*\d+[ ]*\))?[ ]*=", re.I)
+
+
+@lru_cache(maxsize=None)
+def _schedule_names() -> frozenset[str]:
+    """NALPHA, ALSCHD and the names the card reader takes for them (ALPHA is ALSCHD)."""
+    from ..card.namelists import FLTCON
+
+    wanted = {"NALPHA", "ALSCHD"}
+    return frozenset(name for name, spec in FLTCON.specs().items() if name in wanted or spec.synonym_of in wanted)
+
+
+def _schedule_group(group: str) -> str:
+    """A $FLTCON group cut down to its angle-of-attack schedule assignments ("" when it has none).
+
+    The schedule check needs nothing else; the card reader reads what is kept, so
+    repeats, subscripts, synonyms and continuation lines mean what they mean to
+    DATCOM, and the rest of the group (a third of it or more) is not read for every case.
+    """
+    names = _schedule_names()
+    starts = [(m.start(), m.group(1).upper()) for m in _ASSIGNMENT.finditer(group)]
+    kept = []
+    for (start, name), (end, _) in zip(starts, starts[1:] + [(group.rindex("$"), "")]):
+        if name in names:
+            kept.append(group[start:end].rstrip().rstrip(","))
+    return " $FLTCON " + ",\n    ".join(kept) + "$" if kept else ""
 
 
 def _fltcon_schedule(groups: str) -> tuple[tuple[float, ...] | None, int | None]:

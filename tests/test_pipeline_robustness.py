@@ -66,3 +66,15 @@ def test_breakpoints_that_do_not_increase_are_a_compile_error():
     broken = output.model_copy(update={"cases": (case.model_copy(update={"pages": pages}),) + output.cases[1:]})
     with pytest.raises(CompileError, match="the alpha values .* do not increase strictly"):
         datcomkit.compile(broken)
+
+
+def test_static_tables_only_at_a_ground_height_are_a_compile_error():
+    # Found by fuzzing corpus files: the basic case's last configuration printed only ground-height
+    # pages (whose Mach is ******), and the compiler indexed an empty list.
+    output = read_out(SAMPLES / "freya.out")
+    ground = ("GROUND EFFECTS INCLUDED IN THE LONGITUDINAL STABILITY RESULTS , GROUND HEIGHT=  10.00",)
+    cases = tuple(case.model_copy(update={"pages": tuple(
+        page.model_copy(update={"heading": page.heading + ground}) if page.table("static") else page
+        for page in case.pages)}) for case in output.cases)
+    with pytest.raises(CompileError, match="case 1 prints its static tables only at a ground height"):
+        datcomkit.compile(output.model_copy(update={"cases": cases}))

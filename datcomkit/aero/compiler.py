@@ -104,8 +104,15 @@ def _case(output: DatcomOutput, number: int | None, test, what: str) -> OutputCa
     return None
 
 
-def _basic_pages(case: OutputCase, kind: str, configuration: str | None, altitude: float | None):
-    pages = [(page, table) for page, table in case.tables(kind, configuration) if not page.in_ground_effect]
+def _free_air_configuration(case: OutputCase) -> str:
+    """The last configuration the case prints a static table for in free air ("" for pages naming none)."""
+    names = [page.configuration or "" for page, _ in case.tables("static") if not page.in_ground_effect]
+    return names[-1] if names else ""
+
+
+def _basic_pages(case: OutputCase, kind: str, configuration: str, altitude: float | None):
+    pages = [(page, table) for page, table in case.tables(kind)
+             if (page.configuration or "") == configuration and not page.in_ground_effect]
     if any(math.isfinite(page.condition.mach) for page, _ in pages):
         # a page without a Mach number cannot sit on the Mach axis
         pages = [(page, table) for page, table in pages if math.isfinite(page.condition.mach)]
@@ -244,9 +251,12 @@ def compile_model(output: DatcomOutput, airframe=None, *, name: str | None = Non
     basic = _case(output, basic_case, lambda c: bool(c.tables("static")), "basic tables")
     if basic is None:
         raise CompileError("the output has no static table: nothing to compile")
-    configuration = basic.configurations[-1] if basic.configurations else None
+    configuration = _free_air_configuration(basic)
     altitude = None
     static_pages = _basic_pages(basic, "static", configuration, altitude)
+    if not static_pages:
+        raise CompileError(f"case {basic.number} prints its static tables only at a ground height: "
+                           "nothing to compile in free air")
     dynamic_pages = _basic_pages(basic, "dynamic", configuration, altitude)
     reference_page = static_pages[0][0]
     machs = [page.condition.mach for page, _ in static_pages]

@@ -78,3 +78,29 @@ def test_static_tables_only_at_a_ground_height_are_a_compile_error():
         for page in case.pages)}) for case in output.cases)
     with pytest.raises(CompileError, match="case 1 prints its static tables only at a ground height"):
         datcomkit.compile(output.model_copy(update={"cases": cases}))
+
+
+def _with_condition(output, **values):
+    """``output`` with every page's flight condition changed to ``values`` (printed units)."""
+    return output.model_copy(update={"cases": tuple(case.model_copy(update={"pages": tuple(
+        page.model_copy(update={"condition": page.condition.model_copy(update=values)}) if page.condition else page
+        for page in case.pages)}) for case in output.cases)})
+
+
+@pytest.mark.parametrize("field", ["sref", "cbar", "blref", "velocity", "pressure", "temperature", "mach"])
+@pytest.mark.parametrize("value", [0.0, -1.0, 1e-300, 1e300])
+def test_absurd_printed_references_and_conditions_end_in_a_datcom_error_or_no_linear_model(field, value):
+    # Found by fuzzing: a reference of 0 reached pydantic (ValidationError), 1e300 overflowed the
+    # radii of gyration (OverflowError) and a tiny airspeed divided by zero in the default trim.
+    output = _with_condition(read_out(SAMPLES / "freya.out"), **{field: value})
+    try:
+        model = datcomkit.compile(output)
+    except CompileError as error:
+        assert "must be positive" in str(error)
+        return
+    assert model.linearization is not None or model.linearization_note
+    for target in TARGETS:
+        try:
+            datcomkit.emit(model, target)
+        except DatcomError:
+            pass

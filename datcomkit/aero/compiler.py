@@ -344,6 +344,11 @@ def compile_model(output: DatcomOutput, airframe=None, *, name: str | None = Non
     if missing_reference:
         raise CompileError(f"case {basic.number} prints no {' or '.join(missing_reference)} (reference area and "
                            "length): give them in the airframe file")
+    not_positive = [f"{k} {v:g}" for k, v in (("S", S), ("cbar", cbar), ("b", b)) if v <= 0.0]
+    if not_positive:
+        raise CompileError(f"case {basic.number} prints a reference {', '.join(not_positive)} (line "
+                           f"{reference_page.condition.line}): a reference area or length must be positive; "
+                           "give them in the airframe file")
     mass, defaulted = _mass(airframe, basic, b if math.isfinite(b) else cbar, cbar)
     if not math.isfinite(b):  # a body alone: DATCOM prints no lateral reference length
         b = cbar
@@ -365,6 +370,8 @@ def compile_model(output: DatcomOutput, airframe=None, *, name: str | None = Non
                                       elevator_case=cases.get("elevator", 0), aileron_case=cases.get("aileron", 0))
         except DatcomError as error:
             note = f"the linear models could not be derived: {error}"
+        except ArithmeticError as error:  # absurd printed values (a reference of 1e300) overflow the formulas
+            note = f"the linear models could not be derived: {type(error).__name__} ({error}) at this trim point"
         else:
             if airframe is None:
                 defaulted.append("trim")
@@ -412,8 +419,8 @@ def _mass(airframe, case: OutputCase, b: float, cbar: float) -> tuple[MassProper
     r = RADII_OF_GYRATION
     why = (f"defaulted: radii of gyration Rx {r['Rx']}, Ry {r['Ry']}, Rz {r['Rz']} with span {b:.4g} m "
            f"and length {length_m:.4g} m")
+    rx, ry, rz = r["Rx"] * b / 2, r["Ry"] * length_m / 2, r["Rz"] * (b + length_m) / 4
     return MassProperties(
-        mass=mass, Ix=mass * (r["Rx"] * b / 2) ** 2, Iy=mass * (r["Ry"] * length_m / 2) ** 2,
-        Iz=mass * (r["Rz"] * (b + length_m) / 4) ** 2,
+        mass=mass, Ix=mass * (rx * rx), Iy=mass * (ry * ry), Iz=mass * (rz * rz),  # not **: inf, not OverflowError
         provenance={"mass": mass_why, "Ix": why, "Iy": why, "Iz": why, "Ixz": "defaulted: 0"},
     ), ["mass", "Ix", "Iy", "Iz", "Ixz"]

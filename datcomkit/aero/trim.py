@@ -20,6 +20,8 @@ from __future__ import annotations
 import itertools
 import math
 
+from pydantic import ValidationError
+
 from ..derive.airframe import Airframe
 from ..derive.atmosphere import GAS_CONSTANT, GRAVITY, isa, speed_of_sound
 from ..errors import DatcomError
@@ -57,12 +59,27 @@ def default_airframe(name: str, page: Page, S: float, cbar: float, b: float, mas
         return None, "no airframe file, and DATCOM printed no airspeed or Mach number for a trim point"
     if cl is None:
         return None, "no airframe file, and no CL table to find a level-flight trim on"
-    cl_required = mass.mass * GRAVITY / (0.5 * rho * V * V * S)
+    dynamic_force = 0.5 * rho * V * V * S  # N per unit CL
+    if not (math.isfinite(dynamic_force) and dynamic_force > 0.0):
+        return None, f"no airframe file, and DATCOM's first flight condition gives qbar S = {dynamic_force:g} N"
+    cl_required = mass.mass * GRAVITY / dynamic_force
     alpha = level_flight_alpha(cl, M if math.isfinite(M) else 0.0, cl_required)
     if alpha is None:
         return None, (f"no airframe file, and level flight at {V:.4g} m/s needs CL {cl_required:.4g}, "
                       "which the CL table does not reach")
-    airframe = Airframe.model_validate({
+    try:
+        airframe = _trim_airframe(name, mass, S, cbar, b, V, alpha, h, rho, M)
+    except ValidationError as error:
+        problems = "; ".join(f"{'.'.join(str(p) for p in e['loc'])}: {e['msg']}" for e in error.errors())
+        return None, f"no airframe file, and DATCOM's first flight condition gives no usable trim point: {problems}"
+    return airframe, (f"defaulted trim: DATCOM's first flight condition (V {V:.4g} m/s, h {h:.4g} m, "
+                      f"rho {rho:.4g} kg/m^3), level flight CL {cl_required:.4g} at alpha "
+                      f"{math.degrees(alpha):.3g} deg; mass and inertia as compiled")
+
+
+def _trim_airframe(name: str, mass: MassProperties, S: float, cbar: float, b: float, V: float, alpha: float,
+                   h: float, rho: float, M: float) -> Airframe:
+    return Airframe.model_validate({
         "name": name,
         "mass": {"mass_kg": mass.mass, "Ix_kg_m2": mass.Ix, "Iy_kg_m2": mass.Iy, "Iz_kg_m2": mass.Iz,
                  "Ixz_kg_m2": mass.Ixz},
@@ -70,6 +87,3 @@ def default_airframe(name: str, page: Page, S: float, cbar: float, b: float, mas
         "flight": {"airspeed_m_s": V, "alpha0_rad": alpha, "altitude_m": h,
                    "density_kg_m3": rho, **({"mach": M} if math.isfinite(M) else {})},
     })
-    return airframe, (f"defaulted trim: DATCOM's first flight condition (V {V:.4g} m/s, h {h:.4g} m, "
-                      f"rho {rho:.4g} kg/m^3), level flight CL {cl_required:.4g} at alpha "
-                      f"{math.degrees(alpha):.3g} deg; mass and inertia as compiled")

@@ -4,13 +4,15 @@ from __future__ import annotations
 
 import pytest
 from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
 
 import datcomkit
 from datcomkit.aero.compiler import CompileError
 from datcomkit.errors import DatcomError
 from datcomkit.output import OutputError, read_out, reads_out
 from datcomkit.targets import TARGETS
-from tests.conftest import SAMPLES
+from tests.conftest import SAMPLES, needs_corpus
+from tests.test_output_reader import OUTPUTS
 from tests.test_output_robustness import LINES, damaged
 
 AIRFRAME = SAMPLES / "freya.toml"
@@ -35,6 +37,53 @@ def test_what_reads_compiles_and_emits_or_raises_a_datcom_error(text):
         except DatcomError:
             continue
         assert files and all(isinstance(text, str) and text for text in files.values())
+
+
+# The corpus outputs under 200 kB: every build and block kind (the sample above is one build).
+CORPUS_LINES = [path.read_bytes().decode("latin-1").replace("\r\n", "\n").split("\n")
+                for path in OUTPUTS if path.stat().st_size < 200_000]
+
+
+@st.composite
+def damaged_corpus_output(draw) -> str:
+    lines = list(draw(st.sampled_from(CORPUS_LINES)))
+    for _ in range(draw(st.integers(1, 4))):
+        if len(lines) < 2:
+            break
+        action = draw(st.sampled_from(["delete", "duplicate", "garble", "cut", "swap", "character"]))
+        i = draw(st.integers(0, len(lines) - 1))
+        if action == "delete":
+            del lines[i]
+        elif action == "duplicate":
+            lines.insert(i, lines[i])
+        elif action == "garble":
+            lines[i] = draw(st.text(alphabet=st.characters(max_codepoint=255), max_size=140))
+        elif action == "cut":
+            lines = lines[: max(i, 1)]
+        elif action == "character":  # a digit, sign, exponent or marker in place of a character
+            k = draw(st.integers(0, max(len(lines[i]) - 1, 0)))
+            lines[i] = lines[i][:k] + draw(st.sampled_from(list("*-.EN 09="))) + lines[i][k + 1:]
+        else:
+            j = draw(st.integers(0, len(lines) - 1))
+            lines[i], lines[j] = lines[j], lines[i]
+    return "\n".join(lines)
+
+
+@needs_corpus
+@settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(damaged_corpus_output())
+def test_damaged_corpus_outputs_read_compile_and_emit_or_raise_a_datcom_error(text):
+    # Found by this test: static tables only at a ground height (an IndexError in the compiler).
+    try:
+        model = datcomkit.compile(reads_out(text, source="damaged.out"))
+    except DatcomError as error:
+        assert str(error).startswith("damaged.out:") or not isinstance(error, OutputError)
+        return
+    for target in TARGETS:
+        try:
+            datcomkit.emit(model, target)
+        except DatcomError:
+            pass
 
 
 def test_a_row_printed_twice_in_a_matrix_is_an_output_error():

@@ -123,6 +123,7 @@ class OutputBuilder:
         self.schedule: tuple[float | None, ...] = ()  # the ALSCHD DATCOM runs, as last echoed
         self.last_content_line = text.rstrip().count("\n") + 1
         self.condition_layouts: dict[tuple[str, str, str], tuple[list[float], list[str]]] = {}
+        self.decoded_blocks: dict[tuple[str, tuple[str, ...], str], tuple[Column, dict[str, Column]]] = {}
         self.condition_values: dict[tuple[tuple[str, str, str], str], dict] = {}
         self.fltcon_schedules: dict[str, tuple[tuple[float, ...] | None, int | None]] = {}
 
@@ -464,20 +465,25 @@ class OutputBuilder:
         match = _ROW_BLOCK.match(text)
         if match is None:
             return None
-        columns = layout.columns(match.group(1))
-        if columns is None:
-            return None
+        block = match.group(1)
+        key = (kind, tuple(units.values()), block)
+        decoded = self.decoded_blocks.get(key)  # a file often prints one table again (each case, each build)
+        if decoded is None:
+            columns = layout.columns(block)
+            if columns is None:
+                return None
+            n = len(columns[0][0])
+            made = {}
+            for name, (values, missing) in zip(names, columns):
+                first_only = n > 1 and missing[0] is None and missing.count(Missing.BLANK) == n - 1
+                made[name] = Column(name=name, unit=units.get(name, "-"), values=values, missing=missing,
+                                    first_row_only=first_only)
+            decoded = self.decoded_blocks[key] = (made.pop(names[0]), made)  # Columns are immutable: shared
+        index, made = decoded
         first = token.line + text.count("\n", 0, match.start(1))
         if kind in ("static", "dynamic", "downwash"):
-            self._check_alphas(f"{kind} table", *columns[0], first)
-        n = len(columns[0][0])
-        made = {}
-        for name, (values, missing) in zip(names, columns):
-            first_only = n > 1 and missing[0] is None and missing.count(Missing.BLANK) == n - 1
-            made[name] = Column(name=name, unit=units.get(name, "-"), values=values, missing=missing,
-                                first_row_only=first_only)
-        index = made.pop(names[0])
-        rest_lines = _text_lines(text[match.end():], first + n)
+            self._check_alphas(f"{kind} table", index.values, index.missing, first)
+        rest_lines = _text_lines(text[match.end():], first + len(index))
         return Table(kind=kind, index=index, columns=made, line=header.number), rest_lines
 
     def _matrix(self, kind: str, name: str, header: Line, body: list[Line],

@@ -191,6 +191,9 @@ def test_last_case_needs_no_next_case():
 
 def test_an_empty_card_has_no_cases():
     assert reads_card("").cases == () and reads_card("* only a comment\n\n").cases == ()
+    warning = reads_card("\n\n", source="empty.dcm").diagnostics[-1]
+    assert warning.severity is Severity.WARNING and str(warning).startswith("empty.dcm:1:1: warning: the card "
+                                                                           "holds no case")
 
 
 def test_text_beyond_column_80_is_reported():

@@ -94,6 +94,10 @@ class CardBuilder:
         for item in parsed.tree.children:
             getattr(self, f"_{item.data}")(item)
         self._close_case()
+        if not self.cases:
+            self.diagnostics.append(Diagnostic(
+                severity=Severity.WARNING, line=1, column=1, case=None,
+                message="the card holds no case (no namelist and no control card): DATCOM would compute nothing"))
         self.diagnostics += check_cases(self.cases, self._locate)
         diagnostics = tuple(d.model_copy(update={"file": self.source}) for d in self.diagnostics)
         return Card(cases=tuple(self.cases), source=self.source, diagnostics=diagnostics)

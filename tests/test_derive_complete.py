@@ -117,6 +117,7 @@ MASS = "[mass]\nmass_kg = 1\nIx_kg_m2 = 1\nIy_kg_m2 = 1\nIz_kg_m2 = 1\n"
      "alpha0_deg must be a finite number of degrees, not '2'"),
     (MASS + "[flight]\nairspeed_m_s = 10\nalpha0_deg = nan\n", "alpha0_deg must be a finite number of degrees"),
     (MASS + "[flight]\nairspeed_m_s = 10\n[coefficients]\nCLa = inf\n", "coefficients.CLa: Input should be a finite"),
+    (MASS + "Ixz_kg_m2 = 1.5\n[flight]\nairspeed_m_s = 10\n", "is too large for Ix 1 and Iz 1"),
 ])
 def test_airframe_errors(text, message):
     with pytest.raises(AirframeError, match=message.replace("(", r"\(").replace(")", r"\)").replace(

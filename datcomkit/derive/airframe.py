@@ -64,6 +64,14 @@ class Mass(_Finite):
     Iz: float = Field(alias="Iz_kg_m2", gt=0)
     Ixz: float = Field(0.0, alias="Ixz_kg_m2")
 
+    @model_validator(mode="after")
+    def _positive_definite(self) -> Mass:
+        # The lateral equations divide by Ix Iz - Ixz^2 (the primed derivatives of Table 4).
+        if self.Ixz * self.Ixz >= self.Ix * self.Iz:
+            raise ValueError(f"Ixz {self.Ixz:g} is too large for Ix {self.Ix:g} and Iz {self.Iz:g}: Ixz^2 must be "
+                             "smaller than Ix Iz (no rigid body has a larger product of inertia)")
+        return self
+
 
 class Reference(_Finite):
     """Reference area [m^2], chord [m], span [m] and CG station [m]; None: from DATCOM."""

@@ -140,3 +140,11 @@ def test_propeller_constants_given_separately():
     # X_dT = rho S_prop C_prop k^2 dT / m (Table 3)
     lin = linearize(None, separate)
     assert lin.longitudinal.B[0][1] == pytest.approx(1.184 * 0.29101 * 12.96 / 0.944, rel=1e-12)
+
+
+def test_a_flight_condition_that_overflows_the_formulas_is_a_datcom_error():
+    # An airspeed of 1e200 m/s is finite, so the airframe file reads; Table 3's q-bar overflows.
+    text = (SAMPLES / "freya.toml").read_text().replace("airspeed_m_s = 13.59", "airspeed_m_s = 1e200")
+    airframe = loads_airframe(text, source="fast.toml")
+    with pytest.raises(DatcomError, match=r"fast.toml: the linear models overflow .* airspeed \(1e\+200 m/s\)"):
+        linearize(read_out(SAMPLES / "freya.out"), airframe)

@@ -101,6 +101,18 @@ def linearize(output: DatcomOutput | None, airframe: Airframe, *, lon_form: Lite
     rudder = all(name in coefficients for name in RUDDER_NEEDS)
     S, cbar, b = _reference(output, airframe)
     rho, Va = flight.density, flight.airspeed
+    try:
+        return _models(coefficients, airframe, S, cbar, b, rho, Va, lon_form, lat_form, q_convention, rudder)
+    except ArithmeticError as error:  # finite but absurd inputs (an airspeed of 1e200 m/s) overflow
+        raise DatcomError(f"the linear models overflow at this flight condition ({error}): check the airframe "
+                          f"file's airspeed ({Va:g} m/s), mass and inertia", file=airframe.source) from None
+
+
+def _models(coefficients: CoefficientSet, airframe: Airframe, S: float, cbar: float, b: float, rho: float,
+            Va: float, lon_form: Literal["w", "alpha"], lat_form: Literal["v", "beta"],
+            q_convention: Literal["datcom", "paper"], rudder: bool) -> Linearization:
+    """Table 3/4 derivatives and the Eq. 13/14 models at the trim; OverflowError when they are not finite."""
+    flight = airframe.flight
     lon = LongitudinalPoint(rho=rho, Va=Va, u0=Va * math.cos(flight.alpha), w0=Va * math.sin(flight.alpha),
                             S=S, cbar=cbar, m=airframe.mass.mass, Iy=airframe.mass.Iy, alpha=flight.alpha,
                             delta_e=flight.delta_e0, theta0=flight.theta, phi0=flight.phi0, g=flight.g,
@@ -114,6 +126,10 @@ def linearize(output: DatcomOutput | None, airframe: Airframe, *, lon_form: Lite
     if airframe.propulsion.X_dT is not None:
         lon_derivatives["X_dT"] = airframe.propulsion.X_dT
     lat_derivatives = lateral_derivatives(c, lat, rudder=rudder)
-    return Linearization(longitudinal=longitudinal_model(lon_derivatives, lon, lon_form),
-                         lateral=lateral_model(lat_derivatives, lat, lat_form), coefficients=coefficients,
+    longitudinal = longitudinal_model(lon_derivatives, lon, lon_form)
+    lateral = lateral_model(lat_derivatives, lat, lat_form)
+    for model in (longitudinal, lateral):
+        if not all(math.isfinite(x) for matrix in (model.A, model.B) for row in matrix for x in row):
+            raise OverflowError(f"the {model.motion} matrices are not finite")
+    return Linearization(longitudinal=longitudinal, lateral=lateral, coefficients=coefficients,
                          longitudinal_point=lon, lateral_point=lat, airframe=airframe.name)

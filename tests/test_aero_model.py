@@ -244,6 +244,41 @@ def test_every_corpus_output_with_a_static_table_compiles_to_finite_numbers():
 
 
 @needs_corpus
+def test_every_printed_value_the_compiler_took_is_in_its_tables_exactly():
+    # The pages the compiler takes (its rule in aero/compiler.py: the last free-air configuration,
+    # one page per Mach number); each printed cell of a basic term (CL ... Clr) must come back from
+    # the lookup at its own alpha (radians) and Mach, converted to SI and per radian, derivatives
+    # printed on the first row only broadcast.  Terms with gaps filled between rows are the
+    # "fitted" ones and are checked elsewhere.
+    from datcomkit.aero.compiler import BASIC, _basic_pages, _free_air_configuration
+    from datcomkit.units import printed_to_si
+
+    checked = 0
+    for path in sorted(CORPUS.rglob("*.out")):
+        output = read_out(path)
+        try:
+            model = compile_model(output)
+        except CompileError:
+            continue
+        case = next(case for case in output.cases if case.number == model.cases["basic"])
+        for term, (kind, column) in BASIC.items():
+            lookup = model.terms.get(term)
+            if lookup is None or term in model.fitted:
+                assert lookup is not None or term in model.missing, path  # missing, not made up
+                continue
+            for page, table in _basic_pages(case, kind, _free_air_configuration(case), None):
+                mach = page.condition.mach if len(lookup.axes) == 2 else 0.0
+                printed = table[column].broadcast()
+                factor = printed_to_si(printed.unit)[1]
+                for alpha, value, missing in zip(table.index.values, printed.values, printed.missing):
+                    if missing is None and math.isfinite(alpha):
+                        assert lookup(math.radians(alpha), mach) == pytest.approx(value * factor, rel=1e-12), (
+                            f"{path.name}: {term} at alpha {alpha}, Mach {mach}")
+                        checked += 1
+    assert checked >= 20000  # 23,164 cells when this test was written
+
+
+@needs_corpus
 def test_a_body_alone_has_its_lateral_length_defaulted():
     model = compile_model(read_out(CORPUS / "ex9" / "ex9.out"))
     assert model.b == model.cbar and model.defaulted[0] == "b"

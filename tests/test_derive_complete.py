@@ -148,3 +148,14 @@ def test_a_flight_condition_that_overflows_the_formulas_is_a_datcom_error():
     airframe = loads_airframe(text, source="fast.toml")
     with pytest.raises(DatcomError, match=r"fast.toml: the linear models overflow .* airspeed \(1e\+200 m/s\)"):
         linearize(read_out(SAMPLES / "freya.out"), airframe)
+
+
+def test_missing_coefficients_are_named_with_where_each_kind_can_come_from():
+    # ux6.out has no $SYMFLP case and no DAMP card; the airframe file gives no [coefficients].
+    airframe = loads_airframe((SAMPLES / "ux6.toml").read_text().split("[coefficients]")[0], source="bare.toml")
+    with pytest.raises(DatcomError) as error:
+        linearize(read_out(SAMPLES / "ux6.out"), airframe)
+    message = str(error.value)
+    assert "the longitudinal model needs CXde, CZde, CMq, CMde: " in message
+    assert "CXde, CZde, CMde from a $SYMFLP case of the output (elevator), or [coefficients]" in message
+    assert "CMq from DATCOM's dynamic table (DAMP card), or [coefficients]" in message

@@ -50,10 +50,14 @@ def _where(name: str) -> str:
 
 
 def _require(coefficients: CoefficientSet, names: tuple[str, ...], motion: str) -> None:
+    """DatcomError naming the missing coefficients, grouped by where each kind can come from."""
     missing = [name for name in names if name not in coefficients]
     if missing:
-        raise DatcomError(f"the {motion} model needs {', '.join(missing)}; "
-                          + "; ".join(f"{name} can come from {_where(name)}" for name in missing))
+        by_source: dict[str, list[str]] = {}
+        for name in missing:
+            by_source.setdefault(_where(name), []).append(name)
+        raise DatcomError(f"the {motion} model needs {', '.join(missing)}: "
+                          + "; ".join(f"{', '.join(group)} from {where}" for where, group in by_source.items()))
 
 
 def _reference(output: DatcomOutput | None, airframe: Airframe) -> tuple[float, float, float]:

@@ -2,10 +2,19 @@
 
 from __future__ import annotations
 
+import os
 import re
 from pathlib import Path
 
 import pytest
+from hypothesis import settings
+
+# The property tests draw from a seed fixed per test (derandomize), so the test command passes or
+# fails the same way on every machine.  DATCOMKIT_EXPLORE=1 draws new examples on every run: how to
+# hunt for bugs (the fuzz tests have found several), with more examples via HYPOTHESIS settings.
+settings.register_profile("fixed", derandomize=True)
+settings.register_profile("explore", derandomize=False)
+settings.load_profile("explore" if os.environ.get("DATCOMKIT_EXPLORE") else "fixed")
 
 REPO = Path(__file__).resolve().parents[1]
 SAMPLES = REPO / "samples"

@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import time
 
+import pytest
+
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
@@ -74,3 +76,22 @@ def test_a_table_header_right_below_another_reads_as_a_table_without_rows():
     output = reads_out("\n".join(lines), source="damaged.out")
     matrices = output.cases[0].matrices("induced_drag")
     assert len(matrices) == 1 and matrices[0][1].line == header + 2  # the second, with the rows
+
+
+def test_a_garbled_row_in_the_middle_of_a_table_is_an_error_not_a_shorter_table():
+    # A letter O for a zero in one row once ended the table there: the static table of case 1 read
+    # with two of its thirteen rows, the rest silently dropped (DATCOM may print fewer angles, so
+    # a short table alone is no error).  A row-like line right after the rows is one that failed.
+    lines = list(LINES)
+    row = next(i for i, line in enumerate(lines) if line.startswith("    1.0    0.048    0.031"))
+    lines[row] = lines[row].replace("0.031", "0.O31")
+    with pytest.raises(OutputError, match=rf"damaged.out:{row + 1}:1: a row of the static table cannot be read"):
+        reads_out("\n".join(lines), source="damaged.out")
+
+
+def test_flap_rows_after_a_blank_line_are_all_read():
+    lines = list(LINES)
+    row = next(i for i, line in enumerate(lines) if line.startswith("       -9.0    -0.117"))
+    lines.insert(row, "")
+    table = reads_out("\n".join(lines)).cases[0].tables("symmetric")[0][1]
+    assert table.index.values == (-12.0, -9.0, -6.0, -3.0, 0.0, 3.0, 6.0, 9.0, 12.0)

@@ -80,6 +80,7 @@ _DIMENSIONS = re.compile(r"INPUT DIMENSIONS ARE IN (\w+)\s*, SCALE FACTOR IS\s*(
 _ECHO_NOTES = ("ERROR IN CARD BELOW", "ERROR(S),THIS CASE NOT RUN")
 # Blank lines, then the block of lines made of nothing but cells (a table's rows).
 _ROW_BLOCK = re.compile(r"(?:[ 0]?[ ]*\n)*((?:[ 0][ ]*[0-9.+\-EeDNAMaIfinty*][ 0-9.+\-EeDNAMaIfinty*]*\n)+)")
+_ROW_LIKE = re.compile(r"[ 0] *[-+]?\.?\d")  # a line that starts like a row of numbers
 _FLTCON_GROUP = re.compile(r"^ \$FLTCON\b.*?\$", re.M | re.S)
 # A page's notes: lines with NOTE in them, and footnotes (*** after the carriage control).
 _NOTE_MARK = re.compile(r"(?:NOTE|\*\*\*)[^\n]*")  # to the end of the line: one match per line
@@ -441,6 +442,7 @@ class OutputBuilder:
         rest = body[used:]
         if not rows:
             return None, rest
+        self._no_row_after(kind, rest)
         if kind in ("static", "dynamic", "downwash"):
             alphas, missing = zip(*(row[0] for row in rows))
             self._check_alphas(f"{kind} table", alphas, missing, row_lines[0].number)
@@ -484,7 +486,21 @@ class OutputBuilder:
         if kind in ("static", "dynamic", "downwash"):
             self._check_alphas(f"{kind} table", index.values, index.missing, first)
         rest_lines = _text_lines(text[match.end():], first + len(index))
+        if _row_after(rest_lines) is not None:  # rows beyond a gap, or a garbled row: decode row by row
+            return None
         return Table(kind=kind, index=index, columns=made, line=header.number), rest_lines
+
+    def _no_row_after(self, kind: str, rest: list[Line]) -> None:
+        """OutputError when the first line after a table's rows starts like a row: it is a garbled one.
+
+        DATCOM follows a table with a blank line, a note (``0*** NDM PRINTED ...``), text
+        or the next header; a line that starts with a number there is a row the table
+        could not read (a stray character, a tab), and the rows after it would be lost.
+        """
+        line = _row_after(rest)
+        if line is not None:
+            raise self.error(f"a row of the {kind} table cannot be read: {line.text.strip()[:50]!r} holds "
+                             "something that is not a number or a marker in its columns", line)
 
     def _matrix(self, kind: str, name: str, header: Line, body: list[Line],
                 axis: str) -> tuple[Matrix | None, list[Line]]:
@@ -557,6 +573,12 @@ def _schedule_group(group: str) -> str:
         if name in names:
             kept.append(group[start:end].rstrip().rstrip(","))
     return " $FLTCON " + ",\n    ".join(kept) + "$" if kept else ""
+
+
+def _row_after(rest: list[Line]) -> Line | None:
+    """The first non-blank line of ``rest`` when it starts like a row of numbers, else None."""
+    line = next((line for line in rest if line.text[1:].strip()), None)
+    return line if line is not None and _ROW_LIKE.match(line.text) else None
 
 
 def _fltcon_schedule(groups: str) -> tuple[tuple[float, ...] | None, int | None]:

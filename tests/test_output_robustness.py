@@ -95,3 +95,11 @@ def test_flap_rows_after_a_blank_line_are_all_read():
     lines.insert(row, "")
     table = reads_out("\n".join(lines)).cases[0].tables("symmetric")[0][1]
     assert table.index.values == (-12.0, -9.0, -6.0, -3.0, 0.0, 3.0, 6.0, 9.0, 12.0)
+
+
+def test_a_garbled_matrix_row_is_an_error_not_a_shorter_matrix():
+    lines = list(LINES)
+    row = next(i for i, line in enumerate(lines) if line.startswith("     4.0       -3.30E-03 -3.06E-03"))  # D(CDI)
+    lines[row] = lines[row].replace("-3.06E-03", "-3.O6E-03")
+    with pytest.raises(OutputError, match=rf"damaged.out:{row + 1}:1: a row of the D\(CDI\) matrix cannot be read"):
+        reads_out("\n".join(lines), source="damaged.out")

@@ -442,7 +442,7 @@ class OutputBuilder:
         rest = body[used:]
         if not rows:
             return None, rest
-        self._no_row_after(kind, rest)
+        self._no_row_after(f"{kind} table", rest)
         if kind in ("static", "dynamic", "downwash"):
             alphas, missing = zip(*(row[0] for row in rows))
             self._check_alphas(f"{kind} table", alphas, missing, row_lines[0].number)
@@ -490,7 +490,7 @@ class OutputBuilder:
             return None
         return Table(kind=kind, index=index, columns=made, line=header.number), rest_lines
 
-    def _no_row_after(self, kind: str, rest: list[Line]) -> None:
+    def _no_row_after(self, what: str, rest: list[Line]) -> None:
         """OutputError when the first line after a table's rows starts like a row: it is a garbled one.
 
         DATCOM follows a table with a blank line, a note (``0*** NDM PRINTED ...``), text
@@ -499,7 +499,7 @@ class OutputBuilder:
         """
         line = _row_after(rest)
         if line is not None:
-            raise self.error(f"a row of the {kind} table cannot be read: {line.text.strip()[:50]!r} holds "
+            raise self.error(f"a row of the {what} cannot be read: {line.text.strip()[:50]!r} holds "
                              "something that is not a number or a marker in its columns", line)
 
     def _matrix(self, kind: str, name: str, header: Line, body: list[Line],
@@ -536,6 +536,7 @@ class OutputBuilder:
             used += 1
         if not rows:
             return None, body[used:]
+        self._no_row_after(f"{name} matrix", body[used:])
         self._check_alphas(f"{name} matrix", tuple(rows), (None,) * len(rows), first_row)
         return Matrix(kind=kind, name=name, unit="-",
                       rows=Column(name="ALPHA", unit="deg", values=tuple(rows),

@@ -103,3 +103,11 @@ def test_a_garbled_matrix_row_is_an_error_not_a_shorter_matrix():
     lines[row] = lines[row].replace("-3.06E-03", "-3.O6E-03")
     with pytest.raises(OutputError, match=rf"damaged.out:{row + 1}:1: a row of the D\(CDI\) matrix cannot be read"):
         reads_out("\n".join(lines), source="damaged.out")
+
+
+def test_a_garbled_row_of_an_auxiliary_alpha_table_is_an_error():
+    lines = list(LINES)
+    row = next(i for i, line in enumerate(lines) if line.startswith("                 6.000       0.0000E+00"))
+    lines[row] = lines[row].replace("0.0000E+00", "0.OOOOE+00")
+    with pytest.raises(OutputError, match=rf"damaged.out:{row + 1}:1: a row of the auxiliary ALPHA table"):
+        reads_out("\n".join(lines), source="damaged.out")

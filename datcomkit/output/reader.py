@@ -766,6 +766,10 @@ def _alpha_table(lines: list[Line]) -> tuple[Table | None, int]:
         used += 1
     if not rows or names[0] != "ALPHA":
         return None, 1
+    garbled = _row_after(lines[used:])
+    if garbled is not None:  # as for the other tables: a row that could not be read, not the end
+        raise OutputError(f"a row of the auxiliary ALPHA table cannot be read: {garbled.text.strip()[:50]!r}",
+                          line=garbled.number, column=1)
     columns = {}
     for name, cells in zip(names, zip(*rows)):
         column_values, missing = zip(*cells)

@@ -183,6 +183,23 @@ def test_crlf_published_trim_table():
 
 
 @needs_corpus
+def test_all_movable_stabilizer_trim_tables():
+    # ex8 prints the stabilizer untrimmed (ALPHA CD CL CM HM) and at trim incidence (ALIHT CD CL CM
+    # HM) under one header, then the aircraft at trim incidence (ALPHA CD CL).  Both groups are kept
+    # (the second named "... AT TRIM"); the last table was once not read at all.
+    output = read_out(CORPUS / "ex8" / "ex8.out")
+    stabilizer, aircraft = (table for case in output.cases for _, table in case.tables("trim"))
+    first = row(stabilizer, -2.0)  # ex8.out:142
+    assert (first["CD"], first["CL"], first["CM"], first["HM"]) == (0.002, -0.016, 0.0358, 3.195e-3)
+    assert (first["ALIHT"], first["CD AT TRIM"], first["CL AT TRIM"]) == (1.1, 0.001, 0.001)
+    assert (first["CM AT TRIM"], first["HM AT TRIM"]) == (-0.0034, -2.865e-4)
+    assert stabilizer["ALIHT"].unit == "deg"
+    assert aircraft.names == ["ALPHA", "CD", "CL"] and aircraft.line == 154
+    assert row(aircraft, -2.0) == {"CD": 0.021, "CL": -0.124}  # ex8.out:156
+    assert row(aircraft, 16.0) == {"CD": 0.237, "CL": 0.876}  # ex8.out:162
+
+
+@needs_corpus
 def test_spoiler_slot_deflector():
     output = read_out(CORPUS / "ex6/ex6.out")
     spoiler = output.cases[1].tables("spoiler")[0][1]

@@ -132,7 +132,7 @@ _RAW_NUMBER = re.compile(r"[-+]?(?:\d+\.?\d*|\.\d+)(?:[EeDd]?[-+]\d+)?")
 
 
 def raw_rows_agree(path) -> int:
-    """Rows of the static, dynamic, downwash and symmetric tables of ``path`` checked against the raw text.
+    """Rows of the static, dynamic, downwash, flap and trim tables of ``path`` checked against the raw text.
 
     Each table's rows are the lines holding numbers below its header, in order; the
     numbers printed on such a line (found by a plain regex, every number style of the
@@ -144,7 +144,7 @@ def raw_rows_agree(path) -> int:
     checked = 0
     for case in read_out(path).cases:
         for _, table in [(p, t) for p in case.pages for t in p.tables]:
-            if table.kind not in ("static", "dynamic", "downwash", "symmetric"):
+            if table.kind not in ("static", "dynamic", "downwash", "symmetric", "trim"):
                 continue
             columns = [table.index, *table.columns.values()]
             j = table.line  # the line after the header (0-based index)
@@ -192,7 +192,7 @@ def test_every_number_of_the_sample_tables_is_read_as_printed():
 
 @needs_corpus
 def test_every_number_of_every_corpus_table_row_is_read_as_printed():
-    assert sum(raw_rows_agree(path) for path in OUTPUTS) == 22813
+    assert sum(raw_rows_agree(path) for path in OUTPUTS) == 22941
     assert sum(raw_matrix_rows_agree(path) for path in OUTPUTS) == 2372
 
 

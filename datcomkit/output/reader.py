@@ -387,8 +387,9 @@ class OutputBuilder:
             return self._rows("spoiler", header, body, names, {name: "-" for name in names})
         if kind == "trim_table":
             names = header.text[1:].split()
-            return self._rows("trim", header, body, names, {name: "-" for name in names}
-                              | {"ALPHA": "deg", "DELTAT": "deg"})
+            labels = _trim_labels(names)
+            return self._rows("trim", header, body, names, {label: "-" for label in labels}
+                              | {"ALPHA": "deg", "DELTAT": "deg", "ALIHT": "deg"}, labels)
         if kind == "section_table":
             return self._rows("section", header, body, SECTION_NAMES, {name: "-" for name in SECTION_NAMES})
         lines = _lines(body) if body is not None else []  # a header right below another has no body
@@ -407,7 +408,10 @@ class OutputBuilder:
         raise AssertionError(kind)  # pragma: no cover - the grammar has no other table
 
     def _rows(self, kind: str, header: Line, token: Token | None, names: list[str],
-              units: dict[str, str]) -> tuple[Table | None, list[Line]]:
+              units: dict[str, str], labels: list[str] | None = None) -> tuple[Table | None, list[Line]]:
+        """The table under ``header`` whose columns are ``names`` (as printed; ``labels`` name them
+        in the table when a header repeats a name)."""
+        labels = labels or names
         try:
             bounds = boundaries(header_centres(header.text, names))
         except ValueError as error:
@@ -447,13 +451,13 @@ class OutputBuilder:
             alphas, missing = zip(*(row[0] for row in rows))
             self._check_alphas(f"{kind} table", alphas, missing, row_lines[0].number)
         columns = {}
-        for name, cells in zip(names, zip(*rows)):
+        for name, cells in zip(labels, zip(*rows)):
             values, missing = zip(*cells)
             first_only = (len(rows) > 1 and missing[0] is None
                           and missing.count(Missing.BLANK) == len(missing) - 1)
             columns[name] = Column(name=name, unit=units.get(name, "-"), values=values, missing=missing,
                                    first_row_only=first_only)
-        index = columns.pop(names[0])
+        index = columns.pop(labels[0])
         return Table(kind=kind, index=index, columns=columns, line=header.number), rest
 
     def _fixed_rows(self, kind: str, header: Line, token: Token, names: list[str], units: dict[str, str],
@@ -574,6 +578,20 @@ def _schedule_group(group: str) -> str:
         if name in names:
             kept.append(group[start:end].rstrip().rstrip(","))
     return " $FLTCON " + ",\n    ".join(kept) + "$" if kept else ""
+
+
+def _trim_labels(names: list[str]) -> list[str]:
+    """Column names of a trim table: a name printed again is the same coefficient at trim ("CD AT TRIM").
+
+    The all-movable-stabilizer block (ex8) prints ALPHA CD CL CM HM untrimmed, then ALIHT and
+    CD CL CM HM at the trim incidence, under one header line.
+    """
+    seen: set[str] = set()
+    labels = []
+    for name in names:
+        labels.append(f"{name} AT TRIM" if name in seen else name)
+        seen.add(name)
+    return labels
 
 
 def _row_after(rest: list[Line]) -> Line | None:

@@ -180,6 +180,9 @@ def test_crlf_published_trim_table():
     trim = next(table for case in output.cases for _, table in case.tables("trim"))
     assert row(trim, -2.0)["CL"] == 0.081 and row(trim, -2.0)["DELTAT"] == 5.6  # sprob.out:3576
     assert row(trim, -2.0)["CH(A)"] == -1.722e-3 and trim["CH(A)"].first_row_only
+    # names of two words are one column each (they were split into "D(CL" and "MAX)")
+    assert trim.names[6:9] == ["D(CL MAX)", "D(CDI)", "D(CD MIN)"]
+    assert (row(trim, -2.0)["D(CL MAX)"], row(trim, -2.0)["D(CD MIN)"]) == (0.016, 0.00024)  # sprob.out:3576
 
 
 @needs_corpus

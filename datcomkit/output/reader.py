@@ -386,7 +386,7 @@ class OutputBuilder:
                      if name in header.text]
             return self._rows("spoiler", header, body, names, {name: "-" for name in names})
         if kind == "trim_table":
-            names = header.text[1:].split()
+            names = _WORDS.findall(header.text[1:])  # names are one blank apart inside: D(CL MAX)
             labels = _trim_labels(names)
             return self._rows("trim", header, body, names, {label: "-" for label in labels}
                               | {"ALPHA": "deg", "DELTAT": "deg", "ALIHT": "deg"}, labels)

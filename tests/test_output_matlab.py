@@ -307,3 +307,17 @@ def test_free_air_pages_of_a_ground_effect_run_are_kept():
     assert list(total["cl"][:3, 0, 0, 0]) == [-1.311, -0.637, -0.435]
     assert total["cm"][0, 0, 0, 0] == 0.3526  # Citation.out:3924
     assert all(np.isfinite(case["cl"]).sum() == 20 for case in cases)
+
+
+def test_trim_fields_of_both_trim_layouts():
+    # ex7: a control device on the tail (ex7.out:192, alpha -2: CL .081, DELTAT 5.6, D(CL MAX) .016)
+    (ex7,) = load("ex7")
+    assert ex7["trim"] and ex7["cl_utrim"].shape == (9, 1, 1)
+    assert (ex7["cl_utrim"][0, 0, 0], ex7["delt_trim"][0, 0, 0], ex7["dclmax_trim"][0, 0, 0]) == (0.081, 5.6, 0.016)
+    assert ex7["dcdmin_trim"][0, 0, 0] == 0.00024 and "cl_tailutrim" not in ex7
+    # ex8: an all-movable stabilizer (ex8.out:142 and :156)
+    (ex8,) = load("ex8")
+    assert (ex8["cd_tailutrim"][0, 0, 0], ex8["cd_tailtrim"][0, 0, 0], ex8["aliht_tailtrim"][0, 0, 0]) == (
+        0.002, 0.001, 1.1)
+    assert (ex8["cl_trimi"][0, 0, 0], ex8["cd_trimi"][0, 0, 0]) == (-0.124, 0.021)
+    assert "cl_utrim" not in ex8

@@ -39,6 +39,12 @@ Fields of each case (lower case, as in MATLAB):
   and ``cn_asy`` ``[nalpha, ndelta, nmach, nalt]``; STYPE 5 ``clroll``
   ``[nalpha, ndelta, nmach, nalt]``; STYPE 1-3 ``xsc hsc dsc clroll cn_asy``
   (and ``ddc`` for STYPE 3) ``[ndelta, nmach, nalt]``.
+* trim (TRIM card), each group present when the case prints its table, ``[nalpha,
+  nmach, nalt]``: with a control device on the tail ``cl_utrim cd_utrim cm_utrim
+  delt_trim dcl_trim dclmax_trim dcdi_trim dcdmin_trim cha_trim chd_trim``; with an
+  all-movable stabilizer ``cl_tailutrim cd_tailutrim cm_tailutrim hm_tailutrim
+  aliht_tailtrim cl_tailtrim cd_tailtrim cm_tailtrim hm_tailtrim`` and, for the
+  aircraft at trim incidence, ``cl_trimi cd_trimi``.
 
 Placement: a page's values go to the Mach and altitude indices whose schedule
 values (FLTCON MACH and ALT) match the page's printed flight condition to the
@@ -61,7 +67,7 @@ schedules, deflections and flags are taken from what the case printed
 (``save`` is then False, ``loop`` guessed from the order of the printed conditions).
 
 Not converted (MATLAB has fields for some of them): pages in ground effect,
-trim tables, hypersonic control effectiveness, transverse jets, auxiliary and
+hypersonic control effectiveness, transverse jets, auxiliary and
 partial output, and the per-deflection (CL)ROLL table DATCOM prints for STYPE 5
 at transonic Mach numbers (it has no ALPHA axis; ``clroll`` stays NaN there).
 """
@@ -96,6 +102,16 @@ SPOILER_FIELDS = {"xsc": "XS/C", "hsc": "HS/C", "ddc": "DD/C", "dsc": "DS/C",
                   "clroll": "(CL)ROLL", "cn_asy": "CN"}
 # Derivatives MATLAB fills on the first row only (DATCOM prints them once).
 FIRST_ROW_ONLY = {"cyb", "cnb", "clq", "cmq"}
+# The trim tables by what tells them apart: (a column only that layout has, its fields).
+TRIM_LAYOUTS = [
+    ("DELTAT", {"cl_utrim": "CL", "cd_utrim": "CD", "cm_utrim": "CM", "delt_trim": "DELTAT",
+                "dcl_trim": "D(CL)", "dclmax_trim": "D(CL MAX)", "dcdi_trim": "D(CDI)",
+                "dcdmin_trim": "D(CD MIN)", "cha_trim": "CH(A)", "chd_trim": "CH(D)"}),
+    ("ALIHT", {"cl_tailutrim": "CL", "cd_tailutrim": "CD", "cm_tailutrim": "CM", "hm_tailutrim": "HM",
+               "aliht_tailtrim": "ALIHT", "cl_tailtrim": "CL AT TRIM", "cd_tailtrim": "CD AT TRIM",
+               "cm_tailtrim": "CM AT TRIM", "hm_tailtrim": "HM AT TRIM"}),
+    (None, {"cl_trimi": "CL", "cd_trimi": "CD"}),  # ALPHA CD CL: the aircraft at trim incidence
+]
 
 # Matching tolerances: half a unit of the last printed digit (plus rounding slack).
 ALPHA_TOL = 0.05 + 1e-6  # ALPHA and DELTA are printed to 1 decimal (dynamic: 2)
@@ -331,6 +347,7 @@ def _case_dict(case: OutputCase, card: CardCase | None, eff: EffectiveCase) -> d
         out.update(_alpha_tables(case, "downwash", DOWNWASH_FIELDS, grid, alpha, configurations, shape4))
     if damp:
         out.update(_alpha_tables(case, "dynamic", DYNAMIC_FIELDS, grid, alpha, configurations, shape4))
+    out.update(_trim_tables(case, grid, alpha))
     if highsym:
         out.update(_delta_tables(case, "symmetric", SYMMETRIC_FIELDS, grid, delta, ndelta, positional=False))
         out["dcdi_sym"] = _matrix(case, "induced_drag", grid, alpha, delta, ndelta)
@@ -411,13 +428,29 @@ def _config(eff: EffectiveCase, card: CardCase | None, case: OutputCase, kinds: 
 # ---- filling the arrays -------------------------------------------------------------
 
 
+def _trim_tables(case: OutputCase, grid: _Grid, alpha: np.ndarray) -> dict[str, np.ndarray]:
+    """The trim fields of the layouts the case prints: ``[nalpha, nmach, nalt]`` each."""
+    out: dict[str, np.ndarray] = {}
+    shape = (len(alpha), len(grid.mach), len(grid.alt), 1)
+    for marker, fields in TRIM_LAYOUTS:
+        def layout(table, marker=marker):
+            return marker in table.columns if marker else table.names == ["ALPHA", "CD", "CL"]
+
+        if any(layout(table) for _, table in case.tables("trim")):
+            arrays = _alpha_tables(case, "trim", fields, grid, alpha, [], shape, where=layout)
+            out.update({field: array[..., 0] for field, array in arrays.items()})
+    return out
+
+
 def _alpha_tables(case: OutputCase, kind: str, fields: dict[str, str], grid: _Grid,
                   alpha: np.ndarray, configurations: list[str],
-                  shape: tuple[int, int, int, int]) -> dict[str, np.ndarray]:
-    """Tables over ALPHA, one per page: ``[nalpha, nmach, nalt, nbuild]`` per field."""
+                  shape: tuple[int, int, int, int], where=lambda table: True) -> dict[str, np.ndarray]:
+    """Tables over ALPHA, one per page: ``[nalpha, nmach, nalt, nbuild]`` per field (``where`` picks tables)."""
     out = {field: np.full(shape, math.nan) for field in fields}
     filled: set[tuple[int, int, int]] = set()
     for page, table in case.tables(kind):
+        if not where(table):
+            continue
         if page.in_ground_effect:  # MATLAB's ground-height dimension, left out here
             continue
         cell = grid.locate(page.condition)

@@ -284,3 +284,24 @@ def test_auxiliary_and_partial_output(freya):
     assert table.names == ["ALPHA", "IV-B(W)", "IV-W(H)", "IV-B(H)", "GAMMA/2*PI*ALPHA*V*R",
                            "GAMMA/(2*PI*ALPHA*V*R)T"]
     assert table["IV-W(H)"].missing[0] is Missing.NA and table["GAMMA/2*PI*ALPHA*V*R"].missing[5] is Missing.NDM
+
+
+@needs_corpus
+def test_transonic_data_fairing_sections_per_surface():
+    # own_fighter_supersonic_ft.out:415-466, the auxiliary page at Mach 1.2: each surface's
+    # "*** ... DATA FAIRING ***" section prints the same names; they are kept apart by surface,
+    # and its MACH tables are read whole (only their first row was kept, as two named values).
+    output = read_out(CORPUS / "own_fighter_supersonic_ft" / "own_fighter_supersonic_ft.out")
+    page = next(page for case in output.cases for page in case.pages
+                if "WING DATA FAIRING CDL/CL**2" in page.values)
+    assert page.values["WING DATA FAIRING CDL/CL**2"] == 0.7613e-01  # :416
+    assert page.values["HORIZONTAL TAIL DATA FAIRING CDL/CL**2"] == 0.1057  # :437
+    assert page.values["WING DATA FAIRING (CLB/CL)M=0.6"] == -0.5518e-02  # :419, not 0.6
+    assert page.values["WING-BODY DATA FAIRING (CNA)M=1.4"] == 0.5918e-01  # :431
+    assert page.values["BODY-WING-HORIZONTAL TAIL DATA FAIRING DRAG DIVERGENCE MACH NUMBER"] == 0.930  # :458
+    wing, tail, drag = [table for table in page.tables if table.kind == "fairing"]
+    assert wing.index.name == "MACH" and wing.index.values == (0.75, 1.0, 1.07, 1.14, 1.4)  # :423-427
+    assert wing["WING DATA FAIRING CL-ALPHA"].values == (0.4727e-01, 0.5933e-01, 0.5851e-01, 0.5488e-01,
+                                                          0.4200e-01)
+    assert tail["HORIZONTAL TAIL DATA FAIRING CL-ALPHA"].values[0] == 0.1220e-01  # :444
+    assert drag["BODY-WING-HORIZONTAL TAIL DATA FAIRING CDO"].values[0] == 0.01293 and drag.line == 459

@@ -73,7 +73,7 @@ _PER = re.compile(r"\(PER (RADIAN|DEGREE)\)")
 # NAME = value on auxiliary and section pages: a name's words are single-spaced and may hold
 # parenthesised parts with "=" in them (CLP(GAMMA=CL=0) =-1.8983E-01).  A name starts where a
 # word starts (the lookbehind: trying from inside each word cost a scan of the rest of it).
-_NAME_WORD = r"(?:[A-Z0-9/*\-.,+]|\([^()]*\))+"
+_NAME_WORD = r"(?:[A-Z0-9/*\-.,+]|\([^()]*\)|=[\d.]+(?= *=))+"  # "(CLB/CL)M=0.6 =-5.5E-03": the name has "=0.6"
 _NAMED_VALUE = re.compile(rf"((?<![A-Z0-9/*\-.,+])(?=[A-Z(]){_NAME_WORD}(?: {_NAME_WORD})*?)[ ]*=[ ]*"
                           r"([-+]?(?:\d+\.?\d*|\.\d+)(?:[EeDd]?[-+]\d+)?)")
 _DIMENSIONS = re.compile(r"INPUT DIMENSIONS ARE IN (\w+)\s*, SCALE FACTOR IS\s*([-+.\dE]+)")
@@ -703,18 +703,35 @@ def _auxiliary(lines: list[Line]) -> tuple[dict[str, float], list[Table]]:
     * BASIC PLANFORM PROPERTIES: ``<surface> <TOTAL THEORITICAL|TOTAL EXPOSED> <property>``
       values from the overprinted (``+``) rows under each surface;
     * a table whose header starts with ALPHA (interference and vortex terms, with the
-      header's second line joined to the names above it): an ``auxiliary`` table.
+      header's second line joined to the names above it): an ``auxiliary`` table;
+    * at transonic Mach, each ``*** <SURFACE> DATA FAIRING ***`` section: its ``NAME = value``
+      items as ``<SURFACE> DATA FAIRING <NAME>`` values (every surface prints the same
+      names) and its MACH tables (CL-ALPHA, CDO) as ``fairing`` tables, columns named
+      ``<SURFACE> DATA FAIRING <NAME>``.
     A NA or NDM cell gives NaN.
     """
     values: dict[str, float] = {}
     tables: list[Table] = []
     texts = [line.text for line in lines]
     surface, label, planform = "", "", None
+    fairing = ""  # the surface of the *** <SURFACE> DATA FAIRING *** section the lines are in
     i = 0
     while i < len(lines):
         text = texts[i]
         body = text[1:].strip()
-        if body == "BASIC PLANFORM PROPERTIES":
+        heading = _FAIRING.fullmatch(body)
+        if heading is not None:
+            fairing = f"{heading.group(1)} DATA FAIRING "
+        elif fairing and "=" in body:  # each surface prints the same names: keep them apart
+            for name, number in _NAMED_VALUE.findall(" " + text[1:]):
+                values[fairing + " ".join(name.split())] = to_float(number)
+        elif fairing and body.startswith("MACH ") and i + 2 < len(lines):
+            table, used = _alpha_table(lines[i:], index="MACH", kind="fairing", prefix=fairing)
+            if table is not None:
+                tables.append(table)
+                i += used
+                continue
+        elif body == "BASIC PLANFORM PROPERTIES":
             header = next((t for t in texts[i + 1:i + 5] if "COEFFICIENT" in t), None)
             if header is not None:
                 planform = boundaries([centre for _, centre in _words(header)])
@@ -752,10 +769,15 @@ def _auxiliary(lines: list[Line]) -> tuple[dict[str, float], list[Table]]:
 
 
 _ROW_START = re.compile(r"[-+.\d]")
+_FAIRING = re.compile(r"\*\*\* (.+) DATA FAIRING \*\*\*")
 
 
-def _alpha_table(lines: list[Line]) -> tuple[Table | None, int]:
-    """An ALPHA-indexed table of an auxiliary page, its header on one or two lines."""
+def _alpha_table(lines: list[Line], index: str = "ALPHA", kind: str = "auxiliary",
+                 prefix: str = "") -> tuple[Table | None, int]:
+    """An ALPHA- (or ``index``-) indexed table of an auxiliary page, its header on one or two lines.
+
+    ``prefix`` goes before each column name but the index (the surface of a data fairing).
+    """
     first = _words(lines[0].text)
     second_line = lines[1].text
     start = 1
@@ -782,19 +804,20 @@ def _alpha_table(lines: list[Line]) -> tuple[Table | None, int]:
             break
         rows.append(row)
         used += 1
-    if not rows or names[0] != "ALPHA":
+    if not rows or names[0] != index:
         return None, 1
     garbled = _row_after(lines[used:])
     if garbled is not None:  # as for the other tables: a row that could not be read, not the end
-        raise OutputError(f"a row of the auxiliary ALPHA table cannot be read: {garbled.text.strip()[:50]!r}",
+        raise OutputError(f"a row of the auxiliary {index} table cannot be read: {garbled.text.strip()[:50]!r}",
                           line=garbled.number, column=1)
     columns = {}
-    for name, cells in zip(names, zip(*rows)):
+    for j, (name, cells) in enumerate(zip(names, zip(*rows))):
         column_values, missing = zip(*cells)
-        columns[name] = Column(name=name, unit="deg" if name == "ALPHA" else "-", values=column_values,
-                               missing=missing)
-    index = columns.pop("ALPHA")
-    return Table(kind="auxiliary", index=index, columns=columns, line=lines[0].number), used
+        label = name if j == 0 else prefix + name
+        columns[label] = Column(name=label, unit="deg" if name == "ALPHA" else "-", values=column_values,
+                                missing=missing)
+    index_column = columns.pop(index)
+    return Table(kind=kind, index=index_column, columns=columns, line=lines[0].number), used
 
 
 def _plain_cells(text: str) -> list | None:

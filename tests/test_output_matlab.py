@@ -321,3 +321,14 @@ def test_trim_fields_of_both_trim_layouts():
         0.002, 0.001, 1.1)
     assert (ex8["cl_trimi"][0, 0, 0], ex8["cd_trimi"][0, 0, 0]) == (-0.124, 0.021)
     assert "cl_utrim" not in ex8
+
+
+def test_hypersonic_flap_fields():
+    # ex11_pdasbuild.out:66-73, Mach 10: normal-force increment per spanwise foot, alpha x DELTA
+    (case,) = load("ex11_pdasbuild")
+    assert case["hypers"] and case["df_normal"].shape == (5, 10, 1)
+    assert list(case["df_normal"][0, :3, 0]) == [0.0, 2.40e-2, 5.16e-2]  # :69
+    assert case["df_normal"][4, 9, 0] == 5.65  # :73
+    assert all(case[field].shape == (5, 10, 1) for field in ("df_axial", "cm_normal", "cm_axial", "cp_normal",
+                                                             "cp_axial"))
+    assert np.isnan(case["cp_normal"]).any() and not np.isnan(case["df_normal"]).any()  # 3.40E+38 cells

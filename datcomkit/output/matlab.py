@@ -39,6 +39,9 @@ Fields of each case (lower case, as in MATLAB):
   and ``cn_asy`` ``[nalpha, ndelta, nmach, nalt]``; STYPE 5 ``clroll``
   ``[nalpha, ndelta, nmach, nalt]``; STYPE 1-3 ``xsc hsc dsc clroll cn_asy``
   (and ``ddc`` for STYPE 3) ``[ndelta, nmach, nalt]``.
+* hypersonic flap effectiveness ($HYPEFF, printed by Build B): ``df_normal df_axial
+  cm_normal cm_axial cp_normal cp_axial`` ``[nalpha, ndelta, nmach]`` over the
+  deflections its tables print (the page's MACH NUMBER places them; 3.40E+38 is NaN).
 * trim (TRIM card), each group present when the case prints its table, ``[nalpha,
   nmach, nalt]``: with a control device on the tail ``cl_utrim cd_utrim cm_utrim
   delt_trim dcl_trim dclmax_trim dcdi_trim dcdmin_trim cha_trim chd_trim``; with an
@@ -67,7 +70,7 @@ schedules, deflections and flags are taken from what the case printed
 (``save`` is then False, ``loop`` guessed from the order of the printed conditions).
 
 Not converted (MATLAB has fields for some of them): pages in ground effect,
-hypersonic control effectiveness, transverse jets, auxiliary and
+transverse jets, auxiliary and
 partial output, and the per-deflection (CL)ROLL table DATCOM prints for STYPE 5
 at transonic Mach numbers (it has no ALPHA axis; ``clroll`` stays NaN there).
 """
@@ -102,6 +105,9 @@ SPOILER_FIELDS = {"xsc": "XS/C", "hsc": "HS/C", "ddc": "DD/C", "dsc": "DS/C",
                   "clroll": "(CL)ROLL", "cn_asy": "CN"}
 # Derivatives MATLAB fills on the first row only (DATCOM prints them once).
 FIRST_ROW_ONLY = {"cyb", "cnb", "clq", "cmq"}
+HYPERSONIC_FIELDS = {"df_normal": "normal_force", "df_axial": "axial_force", "cm_normal": "pitching_normal",
+                     "cm_axial": "pitching_axial", "cp_normal": "pressure_centre_normal",
+                     "cp_axial": "pressure_centre_axial"}
 # The trim tables by what tells them apart: (a column only that layout has, its fields).
 TRIM_LAYOUTS = [
     ("DELTAT", {"cl_utrim": "CL", "cd_utrim": "CD", "cm_utrim": "CM", "delt_trim": "DELTAT",
@@ -348,6 +354,7 @@ def _case_dict(case: OutputCase, card: CardCase | None, eff: EffectiveCase) -> d
     if damp:
         out.update(_alpha_tables(case, "dynamic", DYNAMIC_FIELDS, grid, alpha, configurations, shape4))
     out.update(_trim_tables(case, grid, alpha))
+    out.update(_hypersonic_tables(case, mach, alpha))
     if highsym:
         out.update(_delta_tables(case, "symmetric", SYMMETRIC_FIELDS, grid, delta, ndelta, positional=False))
         out["dcdi_sym"] = _matrix(case, "induced_drag", grid, alpha, delta, ndelta)
@@ -426,6 +433,33 @@ def _config(eff: EffectiveCase, card: CardCase | None, case: OutputCase, kinds: 
 
 
 # ---- filling the arrays -------------------------------------------------------------
+
+
+def _hypersonic_tables(case: OutputCase, mach: np.ndarray, alpha: np.ndarray) -> dict[str, np.ndarray]:
+    """The $HYPEFF increments, ``[nalpha, ndelta, nmach]`` each, when the case prints them.
+
+    Their pages have no flight-condition block: the page's ``MACH NUMBER = ...`` places them.
+    """
+    found = [(page, matrix) for page in case.pages for matrix in page.matrices
+             if matrix.kind in HYPERSONIC_FIELDS.values()]
+    if not found:
+        return {}
+    deltas = np.asarray(found[0][1].columns.values, dtype=float)
+    out = {field: np.full((len(alpha), len(deltas), len(mach)), math.nan) for field in HYPERSONIC_FIELDS}
+    kinds = {kind: field for field, kind in HYPERSONIC_FIELDS.items()}
+    for page, matrix in found:
+        page_mach = page.values.get("MACH NUMBER", math.nan)
+        k = next((k for k, m in enumerate(mach) if _close(page_mach, m, MACH_TOL)), None)
+        if k is None:
+            continue
+        rows = _match(matrix.rows.values, alpha, ALPHA_TOL)
+        columns = _match(matrix.columns.values, deltas, ALPHA_TOL)
+        values = matrix.array()
+        for r, i in enumerate(rows):
+            for c, j in enumerate(columns):
+                if i is not None and j is not None:
+                    out[kinds[matrix.kind]][i, j, k] = values[r, c]
+    return out
 
 
 def _trim_tables(case: OutputCase, grid: _Grid, alpha: np.ndarray) -> dict[str, np.ndarray]:

@@ -332,3 +332,12 @@ def test_hypersonic_flap_fields():
     assert all(case[field].shape == (5, 10, 1) for field in ("df_axial", "cm_normal", "cm_axial", "cp_normal",
                                                              "cp_axial"))
     assert np.isnan(case["cp_normal"]).any() and not np.isnan(case["df_normal"]).any()  # 3.40E+38 cells
+
+
+def test_transverse_jet_fields():
+    (case,) = load("ex10")
+    assert list(case["time"]) == [1.0, 2.0, 3.0, 4.0, 5.0]  # ex10.out:119
+    assert list(case["ctrlfrc"]) == [1000.0, 2000.0, 1000.0, 500.0, 200.0]  # ex10.out:120, LB
+    assert list(case["propelwt"]) == [0.0, 1.72, 3.44, 4.30, 4.63]  # ex10.out:135
+    assert case["blayer"] == ["TURB", "TURB", "TURB", "TURB", "LAM"]
+    assert all(len(case[field]) == 5 for field in ("locmach", "reynum", "jetpres", "massflow", "vacthr"))

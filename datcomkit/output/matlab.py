@@ -42,6 +42,10 @@ Fields of each case (lower case, as in MATLAB):
 * hypersonic flap effectiveness ($HYPEFF, printed by Build B): ``df_normal df_axial
   cm_normal cm_axial cp_normal cp_axial`` ``[nalpha, ndelta, nmach]`` over the
   deflections its tables print (the page's MACH NUMBER places them; 3.40E+38 is NaN).
+* transverse-jet control ($TRNJET): ``time ctrlfrc locmach reynum locpres dynpres
+  ctrlcoeff corrcoeff sonicamp ampfact vacthr minpres minjet jetpres massflow
+  propelwt`` (one value per time point, in the units printed) and ``blayer`` (the
+  boundary-layer word of each time point, ``'TURB'`` or ``'LAM'``).
 * trim (TRIM card), each group present when the case prints its table, ``[nalpha,
   nmach, nalt]``: with a control device on the tail ``cl_utrim cd_utrim cm_utrim
   delt_trim dcl_trim dclmax_trim dcdi_trim dcdmin_trim cha_trim chd_trim``; with an
@@ -69,8 +73,7 @@ Where a case's echo cannot be read as a card (DATCOM echoes rejected cards too),
 schedules, deflections and flags are taken from what the case printed
 (``save`` is then False, ``loop`` guessed from the order of the printed conditions).
 
-Not converted (MATLAB has fields for some of them): pages in ground effect,
-transverse jets, auxiliary and
+Not converted (MATLAB has fields for some of them): pages in ground effect, auxiliary and
 partial output, and the per-deflection (CL)ROLL table DATCOM prints for STYPE 5
 at transonic Mach numbers (it has no ALPHA axis; ``clroll`` stays NaN there).
 """
@@ -105,6 +108,12 @@ SPOILER_FIELDS = {"xsc": "XS/C", "hsc": "HS/C", "ddc": "DD/C", "dsc": "DS/C",
                   "clroll": "(CL)ROLL", "cn_asy": "CN"}
 # Derivatives MATLAB fills on the first row only (DATCOM prints them once).
 FIRST_ROW_ONLY = {"cyb", "cnb", "clq", "cmq"}
+TRANSVERSE_JET_FIELDS = {"ctrlfrc": "CONTROL FORCE", "locmach": "LOCAL MACH NO.", "reynum": "REYNOLDS NO.",
+                         "locpres": "LOCAL PRESSURE", "dynpres": "DYNAMIC PRESSURE",
+                         "ctrlcoeff": "CONTROL-FORCE COEFF.", "corrcoeff": "CORRECTED FORCE COEFF.",
+                         "sonicamp": "SONIC AMPLIFICATION FACTOR", "ampfact": "AMPLIFICATION FACTOR",
+                         "vacthr": "VACUUM THRUST", "minpres": "MIN. PRESSURE RATIO", "minjet": "MIN. JET PRESSURE",
+                         "jetpres": "JET PRESSURE", "massflow": "MASS-FLOW RATE", "propelwt": "PROPELLANT WEIGHT"}
 HYPERSONIC_FIELDS = {"df_normal": "normal_force", "df_axial": "axial_force", "cm_normal": "pitching_normal",
                      "cm_axial": "pitching_axial", "cp_normal": "pressure_centre_normal",
                      "cp_axial": "pressure_centre_axial"}
@@ -355,6 +364,7 @@ def _case_dict(case: OutputCase, card: CardCase | None, eff: EffectiveCase) -> d
         out.update(_alpha_tables(case, "dynamic", DYNAMIC_FIELDS, grid, alpha, configurations, shape4))
     out.update(_trim_tables(case, grid, alpha))
     out.update(_hypersonic_tables(case, mach, alpha))
+    out.update(_transverse_jet(case))
     if highsym:
         out.update(_delta_tables(case, "symmetric", SYMMETRIC_FIELDS, grid, delta, ndelta, positional=False))
         out["dcdi_sym"] = _matrix(case, "induced_drag", grid, alpha, delta, ndelta)
@@ -433,6 +443,20 @@ def _config(eff: EffectiveCase, card: CardCase | None, case: OutputCase, kinds: 
 
 
 # ---- filling the arrays -------------------------------------------------------------
+
+
+def _transverse_jet(case: OutputCase) -> dict[str, Any]:
+    """The $TRNJET table, one value per time point (NaN where not printed), when the case prints it."""
+    found = [(page, table) for page in case.pages for table in page.tables if table.kind == "transverse_jet"]
+    if not found:
+        return {}
+    page, table = found[0]
+    out: dict[str, Any] = {"time": table.index.array()}
+    for field, name in TRANSVERSE_JET_FIELDS.items():
+        out[field] = table[name].array() if name in table else np.full(len(table.index), math.nan)
+    words = next((note.split(":", 1)[1].split() for note in page.notes if note.startswith("BOUNDARY LAYER:")), [])
+    out["blayer"] = words
+    return out
 
 
 def _hypersonic_tables(case: OutputCase, mach: np.ndarray, alpha: np.ndarray) -> dict[str, np.ndarray]:

@@ -108,12 +108,14 @@ SPOILER_FIELDS = {"xsc": "XS/C", "hsc": "HS/C", "ddc": "DD/C", "dsc": "DS/C",
                   "clroll": "(CL)ROLL", "cn_asy": "CN"}
 # Derivatives MATLAB fills on the first row only (DATCOM prints them once).
 FIRST_ROW_ONLY = {"cyb", "cnb", "clq", "cmq"}
+# MATLAB's transverse-jet fields by the row label DATCOM prints (units dropped by the reader).
 TRANSVERSE_JET_FIELDS = {"ctrlfrc": "CONTROL FORCE", "locmach": "LOCAL MACH NO.", "reynum": "REYNOLDS NO.",
                          "locpres": "LOCAL PRESSURE", "dynpres": "DYNAMIC PRESSURE",
                          "ctrlcoeff": "CONTROL-FORCE COEFF.", "corrcoeff": "CORRECTED FORCE COEFF.",
                          "sonicamp": "SONIC AMPLIFICATION FACTOR", "ampfact": "AMPLIFICATION FACTOR",
                          "vacthr": "VACUUM THRUST", "minpres": "MIN. PRESSURE RATIO", "minjet": "MIN. JET PRESSURE",
                          "jetpres": "JET PRESSURE", "massflow": "MASS-FLOW RATE", "propelwt": "PROPELLANT WEIGHT"}
+# MATLAB's hypersonic-flap fields by the reader's matrix kind.
 HYPERSONIC_FIELDS = {"df_normal": "normal_force", "df_axial": "axial_force", "cm_normal": "pitching_normal",
                      "cm_axial": "pitching_axial", "cp_normal": "pressure_centre_normal",
                      "cp_axial": "pressure_centre_axial"}

@@ -305,3 +305,14 @@ def test_transonic_data_fairing_sections_per_surface():
                                                           0.4200e-01)
     assert tail["HORIZONTAL TAIL DATA FAIRING CL-ALPHA"].values[0] == 0.1220e-01  # :444
     assert drag["BODY-WING-HORIZONTAL TAIL DATA FAIRING CDO"].values[0] == 0.01293 and drag.line == 459
+
+
+@needs_corpus
+def test_section_lift_curve_slope_per_mach():
+    # own_bizjet_deg_m.out:178-179, one line per Mach number (the named values keep the first only)
+    case = read_out(CORPUS / "own_bizjet_deg_m" / "own_bizjet_deg_m.out").cases[0]
+    slopes = next(page for page in case.pages if page.title == "WING SECTION DEFINITION"
+                  and page.table("section_slope")).table("section_slope")
+    assert slopes.line == 178 and slopes.index.values == (0.3, 0.6)
+    assert slopes["LIFT-CURVE-SLOPE"].values == (0.10539, 0.12337) and slopes["LIFT-CURVE-SLOPE"].unit == "1/deg"
+    assert slopes["XAC"].values == (0.26209, 0.26392)

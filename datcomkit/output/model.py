@@ -76,8 +76,11 @@ class Table(Data):
     """A table over one independent variable (ALPHA or DELTA), one column per coefficient.
 
     ``kind``: ``static``, ``downwash``, ``dynamic``, ``symmetric`` (flap increments
-    over DELTA), ``roll`` ((CL)ROLL per aileron pair), ``spoiler``, ``trim`` or
-    ``section``.  ``line`` is the line of its header in the source file.
+    over DELTA), ``roll`` ((CL)ROLL per aileron pair), ``spoiler``, ``trim``,
+    ``section`` (airfoil coordinates), ``section_slope`` (a section's lift-curve slope
+    and aerodynamic centre per Mach number), ``auxiliary`` (ALPHA tables of the PART
+    pages), ``fairing`` (their transonic MACH tables) or ``transverse_jet``.  ``line``
+    is the line of its header in the source file.
     """
 
     kind: str

@@ -319,6 +319,9 @@ class OutputBuilder:
             for name, number in _NAMED_VALUE.findall(" " + line.text[1:]):  # not the carriage control
                 values.setdefault(" ".join(name.split()), to_float(number))
         values.update(auxiliary_values)
+        slopes = _section_slopes(text_lines)
+        if slopes is not None:
+            tables.append(slopes)
         return Page(title=title, configuration=configuration, heading=tuple(heading[1:]),
                     condition=condition, deriv=deriv, tables=tuple(tables), matrices=tuple(matrices),
                     values=values, notes=tuple(notes), line=banner.line)
@@ -578,6 +581,24 @@ def _schedule_group(group: str) -> str:
         if name in names:
             kept.append(group[start:end].rstrip().rstrip(","))
     return " $FLTCON " + ",\n    ".join(kept) + "$" if kept else ""
+
+
+# A section page prints one of these per Mach number (the named values keep the first only).
+_SECTION_SLOPE = re.compile(r"MACH= *([-+.\dE]+) +LIFT-CURVE-SLOPE = *([-+.\dE]+) /DEG\. +XAC = *([-+.\dE]+)")
+
+
+def _section_slopes(lines: list[Line]) -> Table | None:
+    """The section lift-curve slope [1/deg] and aerodynamic centre per Mach number of a section page."""
+    rows = [(line, match) for line in lines if "LIFT-CURVE-SLOPE" in line.text
+            for match in [_SECTION_SLOPE.search(line.text)] if match]
+    if not rows:
+        return None
+    mach, slope, xac = (tuple(to_float(match.group(k)) for _, match in rows) for k in (1, 2, 3))
+    none = (None,) * len(rows)
+    return Table(kind="section_slope", index=Column(name="MACH", unit="-", values=mach, missing=none),
+                 columns={"LIFT-CURVE-SLOPE": Column(name="LIFT-CURVE-SLOPE", unit="1/deg", values=slope, missing=none),
+                          "XAC": Column(name="XAC", unit="-", values=xac, missing=none)},
+                 line=rows[0][0].number)
 
 
 def _trim_labels(names: list[str]) -> list[str]:

@@ -316,3 +316,15 @@ def test_section_lift_curve_slope_per_mach():
     assert slopes.line == 178 and slopes.index.values == (0.3, 0.6)
     assert slopes["LIFT-CURVE-SLOPE"].values == (0.10539, 0.12337) and slopes["LIFT-CURVE-SLOPE"].unit == "1/deg"
     assert slopes["XAC"].values == (0.26209, 0.26392)
+
+
+@needs_corpus
+def test_planform_parts_of_a_cranked_vertical_tail():
+    # ex3.out:667-678: a cranked vertical tail lists THEORITICAL INBOARD, EXPOSED INBOARD and
+    # OUTBOARD before the totals; their rows were filed under the previous TOTAL label.
+    case = read_out(CORPUS / "ex3" / "ex3.out").cases[0]
+    values = next(page.values for page in case.pages if "VERTICAL TAIL OUTBOARD AREA" in page.values)
+    assert values["VERTICAL TAIL THEORITICAL INBOARD AREA"] == 0.1223e+01  # :669
+    assert values["VERTICAL TAIL EXPOSED INBOARD ASPECT RATIO"] == 0.9804  # :671
+    assert values["VERTICAL TAIL OUTBOARD TAPER RATIO"] == 1.000  # :673
+    assert values["VERTICAL TAIL TOTAL THEORITICAL AREA"] == 0.6113  # :675

@@ -707,6 +707,9 @@ def _labelled_rows(kind: str, lines: list[Line]) -> tuple[Table | None, list[Lin
 
 
 _WORDS = re.compile(r"\S+(?: \S+)*")  # runs of words separated by single blanks
+# The parts of a surface DATCOM lists under BASIC PLANFORM PROPERTIES (a cranked or double-delta
+# panel adds the inboard and outboard ones), as printed ("THEORITICAL" is DATCOM's spelling).
+PLANFORM_LABELS = {"TOTAL THEORITICAL", "TOTAL EXPOSED", "THEORITICAL INBOARD", "EXPOSED INBOARD", "OUTBOARD"}
 PLANFORM_NAMES = ["AREA", "TAPER RATIO", "ASPECT RATIO", "QUARTER CHORD SWEEP", "MAC", "X(MAC)",
                   "Y(MAC)", "ZERO LIFT DRAG", "FRICTION COEFFICIENT"]
 
@@ -759,7 +762,7 @@ def _auxiliary(lines: list[Line]) -> tuple[dict[str, float], list[Table]]:
         elif planform is not None and text.startswith("0") and body.isalpha() or body in (
                 "HORIZONTAL TAIL", "VERTICAL TAIL", "VENTRAL FIN"):
             surface = body
-        elif planform is not None and body.startswith("TOTAL"):
+        elif planform is not None and body in PLANFORM_LABELS:
             label = body
         elif planform is not None and text.startswith("+"):
             cells = assign(split_cells(text, 1), planform)

@@ -328,3 +328,13 @@ def test_planform_parts_of_a_cranked_vertical_tail():
     assert values["VERTICAL TAIL EXPOSED INBOARD ASPECT RATIO"] == 0.9804  # :671
     assert values["VERTICAL TAIL OUTBOARD TAPER RATIO"] == 1.000  # :673
     assert values["VERTICAL TAIL TOTAL THEORITICAL AREA"] == 0.6113  # :675
+
+
+@needs_corpus
+def test_crest_critical_block_of_a_section_page():
+    # OpenPost_rocket.out:146-152: past the crest-critical Mach DATCOM prints a LIFT-CURVE-SLOPE
+    # again, which the per-Mach lines above had taken.
+    case = read_out(CORPUS / "OpenPost_rocket" / "OpenPost_rocket.out").cases[0]
+    values = next(page.values for page in case.pages if "CREST CRITICAL MACH" in page.values)
+    assert values["CREST CRITICAL MACH"] == 0.73019 and values["CREST CRITICAL LOCATION"] == 0.26314
+    assert values["CREST CRITICAL LIFT-CURVE-SLOPE"] == 0.10870 and values["LIFT-CURVE-SLOPE"] == 0.09580

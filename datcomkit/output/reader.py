@@ -315,9 +315,14 @@ class OutputBuilder:
             notes += words
         configuration = heading[1] if len(heading) > 1 and condition is not None else None
         values: dict[str, float] = {}
+        # A section page's crest-critical block repeats names of the lines above it (LIFT-CURVE-SLOPE).
+        crest = next((line.number for line in text_lines if "CREST CRITICAL MACH NUMBER EXCEEDED" in line.text), None)
         for line in _matching_lines(_EQUALS, text_lines, page_text):
             for name, number in _NAMED_VALUE.findall(" " + line.text[1:]):  # not the carriage control
-                values.setdefault(" ".join(name.split()), to_float(number))
+                name = " ".join(name.split())
+                if crest is not None and line.number > crest and not name.startswith("CREST CRITICAL"):
+                    name = f"CREST CRITICAL {name}"
+                values.setdefault(name, to_float(number))
         values.update(auxiliary_values)
         slopes = _section_slopes(text_lines)
         if slopes is not None:

@@ -10,34 +10,15 @@ from hypothesis import strategies as st
 from datcomkit.card import reads_card
 from datcomkit.errors import DatcomError
 from tests.conftest import SAMPLES
+from tests.damage import damage
 
 LINES = (SAMPLES / "freya.dcm").read_text().split("\n") + (SAMPLES / "ux6.dcm").read_text().split("\n")
 PUNCTUATION = ["$", "=", ",", "(", ")", "*", "!", "\t", "1", "E", ".", " "]
 
 
 @st.composite
-def damaged(draw) -> str:
-    lines = list(LINES)
-    for _ in range(draw(st.integers(1, 5))):
-        if len(lines) < 2:
-            break
-        action = draw(st.sampled_from(["delete", "duplicate", "garble", "cut", "swap", "character"]))
-        i = draw(st.integers(0, len(lines) - 1))
-        if action == "delete":
-            del lines[i]
-        elif action == "duplicate":
-            lines.insert(i, lines[i])
-        elif action == "garble":
-            lines[i] = draw(st.text(alphabet=st.characters(max_codepoint=255), max_size=100))
-        elif action == "cut":
-            lines = lines[: max(i, 1)]
-        elif action == "character":  # one character of a card replaced by namelist punctuation
-            k = draw(st.integers(0, max(len(lines[i]) - 1, 0)))
-            lines[i] = lines[i][:k] + draw(st.sampled_from(PUNCTUATION)) + lines[i][k + 1:]
-        else:
-            j = draw(st.integers(0, len(lines) - 1))
-            lines[i], lines[j] = lines[j], lines[i]
-    return "\n".join(lines)
+def damaged(draw) -> str:  # namelist punctuation in place of one character, too
+    return damage(draw, LINES, edits=5, garble_size=100, characters=PUNCTUATION)
 
 
 @settings(max_examples=150, deadline=None, suppress_health_check=[HealthCheck.too_slow])

@@ -27,6 +27,7 @@ from datcomkit.output.csv import (
 )
 from datcomkit.output.reader import OutputError
 from tests.conftest import CORPUS, needs_corpus
+from tests.damage import damage
 
 SENECA = CORPUS / "published" / "pydatcom_old_SenecaII_csv_lfi"
 CITATION = CORPUS / "published" / "pydatcom_old_Citation_csv_lfi"
@@ -571,27 +572,7 @@ def _damaged_lines(path_name: str):
 
     @st.composite
     def damaged(draw) -> str:
-        out = list(lines)
-        for _ in range(draw(st.integers(1, 4))):
-            if len(out) < 2:
-                break
-            action = draw(st.sampled_from(["delete", "duplicate", "garble", "cut", "swap", "character"]))
-            i = draw(st.integers(0, len(out) - 1))
-            if action == "delete":
-                del out[i]
-            elif action == "duplicate":
-                out.insert(i, out[i])
-            elif action == "garble":
-                out[i] = draw(st.text(alphabet=st.characters(max_codepoint=255), max_size=80))
-            elif action == "cut":
-                out = out[: max(i, 1)]
-            elif action == "character":
-                k = draw(st.integers(0, max(len(out[i]) - 1, 0)))
-                out[i] = out[i][:k] + draw(st.sampled_from([",", ";", "NaN", "x", "", "-", "E"])) + out[i][k + 1:]
-            else:
-                j = draw(st.integers(0, len(out) - 1))
-                out[i], out[j] = out[j], out[i]
-        return "\n".join(out)
+        return damage(draw, lines, edits=4, garble_size=80, characters=[",", ";", "NaN", "x", "", "-", "E"])
 
     return damaged()
 

@@ -11,30 +11,14 @@ from hypothesis import strategies as st
 
 from datcomkit.output import OutputError, reads_out
 from tests.conftest import SAMPLES
+from tests.damage import damage
 
 LINES = (SAMPLES / "freya.out").read_text().split("\n")
 
 
 @st.composite
 def damaged(draw) -> str:
-    lines = list(LINES)
-    for _ in range(draw(st.integers(1, 4))):
-        if len(lines) < 2:
-            break
-        action = draw(st.sampled_from(["delete", "duplicate", "garble", "cut", "swap"]))
-        i = draw(st.integers(0, len(lines) - 1))
-        if action == "delete":
-            del lines[i]
-        elif action == "duplicate":
-            lines.insert(i, lines[i])
-        elif action == "garble":
-            lines[i] = draw(st.text(alphabet=st.characters(max_codepoint=255), max_size=140))
-        elif action == "cut":
-            lines = lines[: max(i, 1)]
-        else:
-            j = draw(st.integers(0, len(lines) - 1))
-            lines[i], lines[j] = lines[j], lines[i]
-    return "\n".join(lines)
+    return damage(draw, LINES, edits=4, garble_size=140)
 
 
 @settings(max_examples=150, deadline=None, suppress_health_check=[HealthCheck.too_slow])

@@ -12,6 +12,7 @@ from datcomkit.errors import DatcomError
 from datcomkit.output import OutputError, read_out, reads_out
 from datcomkit.targets import TARGETS
 from tests.conftest import SAMPLES, needs_corpus
+from tests.damage import damage
 from tests.test_output_reader import OUTPUTS
 from tests.test_output_robustness import LINES, damaged
 
@@ -45,28 +46,8 @@ CORPUS_LINES = [path.read_bytes().decode("latin-1").replace("\r\n", "\n").split(
 
 
 @st.composite
-def damaged_corpus_output(draw) -> str:
-    lines = list(draw(st.sampled_from(CORPUS_LINES)))
-    for _ in range(draw(st.integers(1, 4))):
-        if len(lines) < 2:
-            break
-        action = draw(st.sampled_from(["delete", "duplicate", "garble", "cut", "swap", "character"]))
-        i = draw(st.integers(0, len(lines) - 1))
-        if action == "delete":
-            del lines[i]
-        elif action == "duplicate":
-            lines.insert(i, lines[i])
-        elif action == "garble":
-            lines[i] = draw(st.text(alphabet=st.characters(max_codepoint=255), max_size=140))
-        elif action == "cut":
-            lines = lines[: max(i, 1)]
-        elif action == "character":  # a digit, sign, exponent or marker in place of a character
-            k = draw(st.integers(0, max(len(lines[i]) - 1, 0)))
-            lines[i] = lines[i][:k] + draw(st.sampled_from(list("*-.EN 09="))) + lines[i][k + 1:]
-        else:
-            j = draw(st.integers(0, len(lines) - 1))
-            lines[i], lines[j] = lines[j], lines[i]
-    return "\n".join(lines)
+def damaged_corpus_output(draw) -> str:  # a digit, sign, exponent or marker in place of a character, too
+    return damage(draw, draw(st.sampled_from(CORPUS_LINES)), edits=4, garble_size=140, characters="*-.EN 09=")
 
 
 @needs_corpus

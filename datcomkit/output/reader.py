@@ -287,8 +287,8 @@ class OutputBuilder:
             else:
                 header = child.children[0]
                 body = child.children[1] if len(child.children) > 1 else None
-                result, rest = self._table(child.data, _lines(header)[0], body, text_lines)
                 unit = _last_unit(text_lines)
+                result, rest = self._table(child.data, _lines(header)[0], body, text_lines, unit)
                 if isinstance(result, Matrix):
                     matrices.append(result)
                 elif result is not None:
@@ -315,16 +315,17 @@ class OutputBuilder:
             notes += words
         configuration = heading[1] if len(heading) > 1 and condition is not None else None
         values: dict[str, float] = {}
+        valued = _matching_lines(_EQUALS, text_lines, page_text)  # the lines with NAME = value items
         # A section page's crest-critical block repeats names of the lines above it (LIFT-CURVE-SLOPE).
-        crest = next((line.number for line in text_lines if "CREST CRITICAL MACH NUMBER EXCEEDED" in line.text), None)
-        for line in _matching_lines(_EQUALS, text_lines, page_text):
+        crest = next((line.number for line in valued if "CREST CRITICAL MACH =" in line.text), None)
+        for line in valued:
             for name, number in _NAMED_VALUE.findall(" " + line.text[1:]):  # not the carriage control
                 name = " ".join(name.split())
                 if crest is not None and line.number > crest and not name.startswith("CREST CRITICAL"):
                     name = f"CREST CRITICAL {name}"
                 values.setdefault(name, to_float(number))
         values.update(auxiliary_values)
-        slopes = _section_slopes(text_lines)
+        slopes = _section_slopes(valued)
         if slopes is not None:
             tables.append(slopes)
         return Page(title=title, configuration=configuration, heading=tuple(heading[1:]),
@@ -370,9 +371,9 @@ class OutputBuilder:
 
     # ---- tables -------------------------------------------------------------------
 
-    def _table(self, kind: str, header: Line, body: Token | None, before: list[Line]):
-        """Decode one table from its body token; ``before`` are the page's lines above its header."""
-        unit = _last_unit(before)
+    def _table(self, kind: str, header: Line, body: Token | None, before: list[Line], unit: str | None):
+        """Decode one table from its body token; ``before`` are the page's lines above its header,
+        ``unit`` the derivative unit they name (RAD, DEG or None)."""
         per = {"RAD": "1/rad", "DEG": "1/deg", None: "1/deg"}[unit]
         if kind == "static_table":
             units = {name: per if name in STATIC_DERIVATIVES else "-" for name in STATIC_NAMES}

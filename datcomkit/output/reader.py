@@ -455,7 +455,7 @@ class OutputBuilder:
         rest = body[used:]
         if not rows:
             return None, rest
-        self._no_row_after(f"{kind} table", rest)
+        _no_row_after(f"{kind} table", rest)
         if kind in ("static", "dynamic", "downwash"):
             alphas, missing = zip(*(row[0] for row in rows))
             self._check_alphas(f"{kind} table", alphas, missing, row_lines[0].number)
@@ -503,18 +503,6 @@ class OutputBuilder:
             return None
         return Table(kind=kind, index=index, columns=made, line=header.number), rest_lines
 
-    def _no_row_after(self, what: str, rest: list[Line]) -> None:
-        """OutputError when the first line after a table's rows starts like a row: it is a garbled one.
-
-        DATCOM follows a table with a blank line, a note (``0*** NDM PRINTED ...``), text
-        or the next header; a line that starts with a number there is a row the table
-        could not read (a stray character, a tab), and the rows after it would be lost.
-        """
-        line = _row_after(rest)
-        if line is not None:
-            raise self.error(f"a row of the {what} cannot be read: {line.text.strip()[:50]!r} holds "
-                             "something that is not a number or a marker in its columns", line)
-
     def _matrix(self, kind: str, name: str, header: Line, body: list[Line],
                 axis: str) -> tuple[Matrix | None, list[Line]]:
         after = header.text.split("=", 1)[1]
@@ -549,7 +537,7 @@ class OutputBuilder:
             used += 1
         if not rows:
             return None, body[used:]
-        self._no_row_after(f"{name} matrix", body[used:])
+        _no_row_after(f"{name} matrix", body[used:])
         self._check_alphas(f"{name} matrix", tuple(rows), (None,) * len(rows), first_row)
         return Matrix(kind=kind, name=name, unit="-",
                       rows=Column(name="ALPHA", unit="deg", values=tuple(rows),
@@ -619,6 +607,19 @@ def _trim_labels(names: list[str]) -> list[str]:
         labels.append(f"{name} AT TRIM" if name in seen else name)
         seen.add(name)
     return labels
+
+
+def _no_row_after(what: str, rest: list[Line]) -> None:
+    """OutputError when the first line after a table's rows starts like a row: it is a garbled one.
+
+    DATCOM follows a table with a blank line, a note (``0*** NDM PRINTED ...``), text
+    or the next header; a line that starts with a number there is a row the table
+    could not read (a stray character, a tab), and the rows after it would be lost.
+    """
+    line = _row_after(rest)
+    if line is not None:
+        raise OutputError(f"a row of the {what} cannot be read: {line.text.strip()[:50]!r} holds "
+                          "something that is not a number or a marker in its columns", line=line.number, column=1)
 
 
 def _row_after(rest: list[Line]) -> Line | None:
@@ -836,10 +837,7 @@ def _alpha_table(lines: list[Line], index: str = "ALPHA", kind: str = "auxiliary
         used += 1
     if not rows or names[0] != index:
         return None, 1
-    garbled = _row_after(lines[used:])
-    if garbled is not None:  # as for the other tables: a row that could not be read, not the end
-        raise OutputError(f"a row of the auxiliary {index} table cannot be read: {garbled.text.strip()[:50]!r}",
-                          line=garbled.number, column=1)
+    _no_row_after(f"auxiliary {index} table", lines[used:])
     columns = {}
     for j, (name, cells) in enumerate(zip(names, zip(*rows))):
         column_values, missing = zip(*cells)

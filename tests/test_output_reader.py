@@ -131,19 +131,22 @@ def test_missing_is_never_zero():
 _RAW_NUMBER = re.compile(r"[-+]?(?:\d+\.?\d*|\.\d+)(?:[EeDd]?[-+]\d+)?")
 
 
-def raw_rows_agree(path) -> int:
-    """Rows of the static, dynamic, downwash, flap and trim tables of ``path`` checked against the raw text.
+def raw_rows_agree(path) -> tuple[int, int]:
+    """(table rows, matrix rows) of ``path`` checked against its raw text.
 
-    Each table's rows are the lines holding numbers below its header, in order; the
-    numbers printed on such a line (found by a plain regex, every number style of the
-    corpus) must be the row's non-missing cells, in order and exactly.
+    Tables (static, dynamic, downwash, flap, trim): each table's rows are the lines
+    holding numbers below its header, in order; the numbers printed on such a line
+    (found by a plain regex, every number style of the corpus) must be the row's
+    non-missing cells, in order and exactly.  Matrices (alpha x deflection): the
+    deflections are the numbers after the header's "="; each row is ALPHA then the
+    cells, DATCOM's 3.40E+38 fill printed where it has no value (read as missing).
     """
-    from datcomkit.output.cells import to_float
+    from datcomkit.output.cells import FILL, to_float
 
     lines = path.read_bytes().decode("latin-1").replace("\r\n", "\n").split("\n")
-    checked = 0
+    tables = matrices = 0
     for case in read_out(path).cases:
-        for _, table in [(p, t) for p in case.pages for t in p.tables]:
+        for table in [t for p in case.pages for t in p.tables]:
             if table.kind not in ("static", "dynamic", "downwash", "symmetric", "trim"):
                 continue
             columns = [table.index, *table.columns.values()]
@@ -154,22 +157,8 @@ def raw_rows_agree(path) -> int:
                 printed = [to_float(x) for x in _RAW_NUMBER.findall(lines[j][1:])]
                 read = [c.values[i] for c in columns if c.missing[i] is None]
                 assert printed == read, f"{path.name}:{j + 1}: printed {printed}, read {read}"
-                checked += 1
+                tables += 1
                 j += 1
-    return checked
-
-
-def raw_matrix_rows_agree(path) -> int:
-    """Rows of every alpha x deflection matrix of ``path`` checked against the raw text, as above.
-
-    The deflections are the numbers after the header's "="; each row is ALPHA then
-    the cells, DATCOM's 3.40E+38 fill printed where it has no value (read as missing).
-    """
-    from datcomkit.output.cells import FILL, to_float
-
-    lines = path.read_bytes().decode("latin-1").replace("\r\n", "\n").split("\n")
-    checked = 0
-    for case in read_out(path).cases:
         for matrix in [m for p in case.pages for m in p.matrices]:
             header = lines[matrix.line - 1]
             assert [to_float(x) for x in _RAW_NUMBER.findall(header.split("=", 1)[1])] == list(matrix.columns.values)
@@ -180,20 +169,22 @@ def raw_matrix_rows_agree(path) -> int:
                 printed = [v for v in map(to_float, _RAW_NUMBER.findall(lines[j][1:])) if abs(v) < FILL]
                 read = [matrix.rows.values[i]] + [v for v, m in zip(matrix.values[i], matrix.missing[i]) if m is None]
                 assert printed == read, f"{path.name}:{j + 1}: printed {printed}, read {read}"
-                checked += 1
+                matrices += 1
                 j += 1
-    return checked
+    return tables, matrices
 
 
 def test_every_number_of_the_sample_tables_is_read_as_printed():
-    assert raw_rows_agree(SAMPLES / "freya.out") == 48  # case 1: static 13, dynamic 13, flap 9; case 2: static 13
-    assert raw_matrix_rows_agree(SAMPLES / "freya.out") == 26  # D(CDI) and the aileron CN, 13 alphas each
+    tables, matrices = raw_rows_agree(SAMPLES / "freya.out")
+    assert tables == 48  # case 1: static 13, dynamic 13, flap 9; case 2: static 13
+    assert matrices == 26  # D(CDI) and the aileron CN, 13 alphas each
 
 
 @needs_corpus
 def test_every_number_of_every_corpus_table_row_is_read_as_printed():
-    assert sum(raw_rows_agree(path) for path in OUTPUTS) == 22941
-    assert sum(raw_matrix_rows_agree(path) for path in OUTPUTS) == 2372
+    counts = [raw_rows_agree(path) for path in OUTPUTS]
+    assert sum(tables for tables, _ in counts) == 22941
+    assert sum(matrices for _, matrices in counts) == 2372
 
 
 def test_output_serialises_to_json():

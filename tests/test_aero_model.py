@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import functools
 import math
 
 import numpy as np
@@ -216,15 +217,17 @@ def test_rates_enter_through_the_nondimensional_rates(freya):
 
 # --- the corpus ---------------------------------------------------------------------------------
 
+@functools.lru_cache(maxsize=1)
 def corpus_models():
-    """(relative name, model) of every corpus output with a static table."""
+    """(relative name, output, model) of every corpus output with a static table, read once per run."""
     models = []
     for path in sorted(CORPUS.rglob("*.out")) if CORPUS.is_dir() else []:
+        output = read_out(path)
         try:
-            models.append((str(path.relative_to(CORPUS)), compile_model(read_out(path))))
+            models.append((str(path.relative_to(CORPUS)), output, compile_model(output)))
         except CompileError as error:
             assert "no static table" in str(error), path
-    return models
+    return tuple(models)
 
 
 @needs_corpus
@@ -232,7 +235,7 @@ def test_every_corpus_output_with_a_static_table_compiles_to_finite_numbers():
     models = corpus_models()
     assert len(models) >= 85
     rng = np.random.default_rng(7)
-    for name, model in models:
+    for name, _, model in models:
         assert math.isfinite(model.S * model.cbar * model.b * model.mass.Ix * model.mass.Iy * model.mass.Iz), name
         for _ in range(20):
             state = State(alpha=rng.uniform(-0.5, 0.5), beta=rng.uniform(-0.3, 0.3), p=rng.uniform(-1, 1),
@@ -254,17 +257,12 @@ def test_every_printed_value_the_compiler_took_is_in_its_tables_exactly():
     from datcomkit.units import printed_to_si
 
     checked = 0
-    for path in sorted(CORPUS.rglob("*.out")):
-        output = read_out(path)
-        try:
-            model = compile_model(output)
-        except CompileError:
-            continue
+    for name, output, model in corpus_models():
         case = next(case for case in output.cases if case.number == model.cases["basic"])
         for term, (kind, column) in BASIC.items():
             lookup = model.terms.get(term)
             if lookup is None or term in model.fitted:
-                assert lookup is not None or term in model.missing, path  # missing, not made up
+                assert lookup is not None or term in model.missing, name  # missing, not made up
                 continue
             for page, table in _basic_pages(case, kind, _free_air_configuration(case), None):
                 mach = page.condition.mach if len(lookup.axes) == 2 else 0.0
@@ -273,7 +271,7 @@ def test_every_printed_value_the_compiler_took_is_in_its_tables_exactly():
                 for alpha, value, missing in zip(table.index.values, printed.values, printed.missing):
                     if missing is None and math.isfinite(alpha):
                         assert lookup(math.radians(alpha), mach) == pytest.approx(value * factor, rel=1e-12), (
-                            f"{path.name}: {term} at alpha {alpha}, Mach {mach}")
+                            f"{name}: {term} at alpha {alpha}, Mach {mach}")
                         checked += 1
     assert checked >= 20000  # 23,164 cells when this test was written
 

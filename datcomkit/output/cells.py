@@ -109,7 +109,7 @@ def field_slices(edges: list[int]) -> list[slice]:
 
 
 _BLANK_CELL = (NAN, Missing.BLANK)
-_WORD_CELLS = {"": _BLANK_CELL, "NDM": (NAN, Missing.NDM), "NA": (NAN, Missing.NA)}
+_WORD_CELLS = {"": _BLANK_CELL, **{word: (NAN, why) for word, why in _WORDS.items()}}
 
 
 def fixed_cells(line: str, slices: list[slice]) -> list[tuple[float, Missing | None]] | None:

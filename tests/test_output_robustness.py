@@ -62,14 +62,20 @@ def test_a_table_header_right_below_another_reads_as_a_table_without_rows():
     assert len(matrices) == 1 and matrices[0][1].line == header + 2  # the second, with the rows
 
 
-def test_a_garbled_row_in_the_middle_of_a_table_is_an_error_not_a_shorter_table():
+@pytest.mark.parametrize(("row_start", "text", "garbled", "message"), [
+    ("    1.0    0.048    0.031", "0.031", "0.O31", "a row of the static table cannot be read"),
+    ("     4.0       -3.30E-03 -3.06E-03", "-3.06E-03", "-3.O6E-03", r"a row of the D\(CDI\) matrix cannot be read"),
+    ("                 6.000       0.0000E+00", "0.0000E+00", "0.OOOOE+00", "a row of the auxiliary ALPHA table"),
+])
+def test_a_garbled_row_is_an_error_not_a_shorter_table(row_start, text, garbled, message):
     # A letter O for a zero in one row once ended the table there: the static table of case 1 read
     # with two of its thirteen rows, the rest silently dropped (DATCOM may print fewer angles, so
-    # a short table alone is no error).  A row-like line right after the rows is one that failed.
+    # a short table alone is no error).  A row-like line right after the rows is one that failed;
+    # the same holds for the D(CDI) matrix and an auxiliary ALPHA table.
     lines = list(LINES)
-    row = next(i for i, line in enumerate(lines) if line.startswith("    1.0    0.048    0.031"))
-    lines[row] = lines[row].replace("0.031", "0.O31")
-    with pytest.raises(OutputError, match=rf"damaged.out:{row + 1}:1: a row of the static table cannot be read"):
+    row = next(i for i, line in enumerate(lines) if line.startswith(row_start))
+    lines[row] = lines[row].replace(text, garbled)
+    with pytest.raises(OutputError, match=rf"damaged.out:{row + 1}:1: {message}"):
         reads_out("\n".join(lines), source="damaged.out")
 
 
@@ -79,19 +85,3 @@ def test_flap_rows_after_a_blank_line_are_all_read():
     lines.insert(row, "")
     table = reads_out("\n".join(lines)).cases[0].tables("symmetric")[0][1]
     assert table.index.values == (-12.0, -9.0, -6.0, -3.0, 0.0, 3.0, 6.0, 9.0, 12.0)
-
-
-def test_a_garbled_matrix_row_is_an_error_not_a_shorter_matrix():
-    lines = list(LINES)
-    row = next(i for i, line in enumerate(lines) if line.startswith("     4.0       -3.30E-03 -3.06E-03"))  # D(CDI)
-    lines[row] = lines[row].replace("-3.06E-03", "-3.O6E-03")
-    with pytest.raises(OutputError, match=rf"damaged.out:{row + 1}:1: a row of the D\(CDI\) matrix cannot be read"):
-        reads_out("\n".join(lines), source="damaged.out")
-
-
-def test_a_garbled_row_of_an_auxiliary_alpha_table_is_an_error():
-    lines = list(LINES)
-    row = next(i for i, line in enumerate(lines) if line.startswith("                 6.000       0.0000E+00"))
-    lines[row] = lines[row].replace("0.0000E+00", "0.OOOOE+00")
-    with pytest.raises(OutputError, match=rf"damaged.out:{row + 1}:1: a row of the auxiliary ALPHA table"):
-        reads_out("\n".join(lines), source="damaged.out")

@@ -241,9 +241,9 @@ def test_crlf_and_lf_read_the_same():
     (" $FLTCON WT=5.5701$", ""),  # nothing of the schedule: not read at all
 ])
 def test_the_schedule_is_read_from_its_own_assignments(group, kept):
-    from datcomkit.output.reader import _schedule_group
+    from datcomkit.output.schedule import schedule_group
 
-    assert _schedule_group(group) == kept
+    assert schedule_group(group) == kept
     if kept:
         fltcon = read_card_text(kept).cases[0].namelists[0]
         assert fltcon.NALPHA is not None and fltcon.ALSCHD
@@ -253,3 +253,19 @@ def read_card_text(text: str):
     from datcomkit.card import reads_card
 
     return reads_card(text + "\n")
+
+
+@pytest.mark.parametrize("enabled", [True, False])
+def test_reading_leaves_the_garbage_collector_as_it_was(enabled):
+    import gc
+
+    was = gc.isenabled()
+    try:
+        (gc.enable if enabled else gc.disable)()
+        reads_out(FREYA)
+        assert gc.isenabled() is enabled
+        with pytest.raises(OutputError):
+            reads_out("garbage\n")
+        assert gc.isenabled() is enabled
+    finally:
+        (gc.enable if was else gc.disable)()

@@ -13,7 +13,6 @@ output (empty, truncated, cut inside a table, garbage) raises
 from __future__ import annotations
 
 import re
-from functools import lru_cache
 from typing import NamedTuple
 
 from lark import Token, Tree
@@ -26,6 +25,7 @@ from .lexer import LandmarkLexer
 from .cells import (FILL, NAN, FixedLayout, Missing, assign, boundaries, fixed_cells,
                     header_centres, row_cells, split_cells, to_float)
 from .model import Column, DatcomOutput, FlightCondition, Matrix, OutputCase, Page, Table
+from .schedule import FLTCON_GROUP, fltcon_schedule, schedule_group
 
 
 class OutputError(DatcomError):
@@ -81,7 +81,6 @@ _ECHO_NOTES = ("ERROR IN CARD BELOW", "ERROR(S),THIS CASE NOT RUN")
 # Blank lines, then the block of lines made of nothing but cells (a table's rows).
 _ROW_BLOCK = re.compile(r"(?:[ 0]?[ ]*\n)*((?:[ 0][ ]*[0-9.+\-EeDNAMaIfinty*][ 0-9.+\-EeDNAMaIfinty*]*\n)+)")
 _ROW_LIKE = re.compile(r"[ 0] *[-+]?\.?\d")  # a line that starts like a row of numbers
-_FLTCON_GROUP = re.compile(r"^ \$FLTCON\b.*?\$", re.M | re.S)
 # A page's notes: lines with NOTE in them, and footnotes (*** after the carriage control).
 _NOTE_MARK = re.compile(r"(?:NOTE|\*\*\*)[^\n]*")  # to the end of the line: one match per line
 _FOOTNOTE = re.compile(r".[ ]*\*\*\*")
@@ -215,13 +214,13 @@ class OutputBuilder:
 
     def _note_schedule(self, echo: str) -> None:
         """Follow the angle-of-attack schedule through the echoed $FLTCON groups (SAVE-merged)."""
-        groups = [_schedule_group(group) for group in _FLTCON_GROUP.findall(echo)]
+        groups = [schedule_group(group) for group in FLTCON_GROUP.findall(echo)]
         groups = [group for group in groups if group]
         if not groups:
             return
         text = "\n".join(groups) + "\n"
         if text not in self.fltcon_schedules:  # cases of one file often repeat their $FLTCON
-            self.fltcon_schedules[text] = _fltcon_schedule(text)
+            self.fltcon_schedules[text] = fltcon_schedule(text)
         schedule, nalpha = self.fltcon_schedules[text]
         if schedule is None and nalpha is None:
             return
@@ -547,36 +546,6 @@ class OutputBuilder:
                       values=tuple(values), missing=tuple(missing), line=header.number), body[used:]
 
 
-# Where an assignment starts in a namelist group: a name (and subscript) then "=".  Values are
-# numbers and logicals, which hold no "=".
-_ASSIGNMENT = re.compile(r"(?<![A-Z0-9.])([A-Z][A-Z0-9]*)[ ]*(?:\([ ]*\d+[ ]*\))?[ ]*=", re.I)
-
-
-@lru_cache(maxsize=None)
-def _schedule_names() -> frozenset[str]:
-    """NALPHA, ALSCHD and the names the card reader takes for them (ALPHA is ALSCHD)."""
-    from ..card.namelists import FLTCON
-
-    wanted = {"NALPHA", "ALSCHD"}
-    return frozenset(name for name, spec in FLTCON.specs().items() if name in wanted or spec.synonym_of in wanted)
-
-
-def _schedule_group(group: str) -> str:
-    """A $FLTCON group cut down to its angle-of-attack schedule assignments ("" when it has none).
-
-    The schedule check needs nothing else; the card reader reads what is kept, so
-    repeats, subscripts, synonyms and continuation lines mean what they mean to
-    DATCOM, and the rest of the group (a third of it or more) is not read for every case.
-    """
-    names = _schedule_names()
-    starts = [(m.start(), m.group(1).upper()) for m in _ASSIGNMENT.finditer(group)]
-    kept = []
-    for (start, name), (end, _) in zip(starts, starts[1:] + [(group.rindex("$"), "")]):
-        if name in names:
-            kept.append(group[start:end].rstrip().rstrip(","))
-    return " $FLTCON " + ",\n    ".join(kept) + "$" if kept else ""
-
-
 # A section page prints one of these per Mach number (the named values keep the first only).
 _SECTION_SLOPE = re.compile(r"MACH= *([-+.\dE]+) +LIFT-CURVE-SLOPE = *([-+.\dE]+) /DEG\. +XAC = *([-+.\dE]+)")
 
@@ -626,20 +595,6 @@ def _row_after(rest: list[Line]) -> Line | None:
     """The first non-blank line of ``rest`` when it starts like a row of numbers, else None."""
     line = next((line for line in rest if line.text[1:].strip()), None)
     return line if line is not None and _ROW_LIKE.match(line.text) else None
-
-
-def _fltcon_schedule(groups: str) -> tuple[tuple[float, ...] | None, int | None]:
-    """ALSCHD and NALPHA of echoed $FLTCON groups, read by the card reader (None where not given)."""
-    from ..card import reads_card
-
-    try:
-        card = reads_card(groups)
-    except DatcomError:
-        return None, None
-    fltcon = card.effective()[0].get("FLTCON") if card.cases else None
-    if fltcon is None:
-        return None, None
-    return (tuple(fltcon.ALSCHD) if fltcon.ALSCHD else None), fltcon.NALPHA
 
 
 def _alerting(lines: list[Line], text: str | None = None) -> list[Line]:

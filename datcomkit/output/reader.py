@@ -82,11 +82,9 @@ _ECHO_NOTES = ("ERROR IN CARD BELOW", "ERROR(S),THIS CASE NOT RUN")
 _ROW_BLOCK = re.compile(r"(?:[ 0]?[ ]*\n)*((?:[ 0][ ]*[0-9.+\-EeDNAMaIfinty*][ 0-9.+\-EeDNAMaIfinty*]*\n)+)")
 _ROW_LIKE = re.compile(r"[ 0] *[-+]?\.?\d")  # a line that starts like a row of numbers
 # A page's notes: lines with NOTE in them, and footnotes (*** after the carriage control).
-_NOTE_MARK = re.compile(r"(?:NOTE|\*\*\*)[^\n]*")  # to the end of the line: one match per line
+_NOTE_MARKS = ("NOTE", "***")
 _FOOTNOTE = re.compile(r".[ ]*\*\*\*")
-_EQUALS = re.compile("=[^\n]*")
 _ALERT_WORDS = ("ERROR", "WARNING", "ILLEGAL", "NOT RUN", "ABORTED")  # DATCOM's own messages, any case
-_ALERT = re.compile(f"(?:{'|'.join(_ALERT_WORDS)})[^\n]*")  # on upper-cased text
 _ECHO_DERIV = re.compile(r"^DERIV (RAD|DEG)", re.M)
 _ECHO_CASEID = re.compile(r"^CASEID(.*)$", re.M)
 _LEGEND = re.compile(r"^(?:0 (?:[A-F] - |ERROR CODES - )|1 +CONERR - INPUT ERROR CHECKING)")
@@ -126,6 +124,7 @@ class OutputBuilder:
         self.decoded_blocks: dict[tuple[str, tuple[str, ...], str], tuple[Column, dict[str, Column]]] = {}
         self.condition_values: dict[tuple[tuple[str, str, str], str], dict] = {}
         self.fltcon_schedules: dict[str, tuple[tuple[float, ...] | None, int | None]] = {}
+        self.named_values: dict[str, list[tuple[str, float]]] = {}  # a line's NAME = value items
 
     def error(self, message: str, line: Line | int) -> OutputError:
         number = line.number if isinstance(line, Line) else line
@@ -298,7 +297,7 @@ class OutputBuilder:
         page_text = "\n".join(line.text for line in text_lines)
         for line in _alerting(text_lines, page_text):
             self._diagnose(line, case, diagnostics)
-        notes = [" ".join(line.text[1:].split()) for line in _matching_lines(_NOTE_MARK, text_lines, page_text)
+        notes = [" ".join(line.text[1:].split()) for line in _lines_with(_NOTE_MARKS, text_lines, page_text)
                  if "NOTE" in line.text or _FOOTNOTE.match(line.text)]
         title = heading[0] if heading else ""
         auxiliary_values: dict[str, float] = {}
@@ -314,17 +313,21 @@ class OutputBuilder:
             notes += words
         configuration = heading[1] if len(heading) > 1 and condition is not None else None
         values: dict[str, float] = {}
-        valued = _matching_lines(_EQUALS, text_lines, page_text)  # the lines with NAME = value items
+        valued = _lines_with(("=",), text_lines, page_text)  # the lines with NAME = value items
         # A section page's crest-critical block repeats names of the lines above it (LIFT-CURVE-SLOPE).
         crest = next((line.number for line in valued if "CREST CRITICAL MACH =" in line.text), None)
         for line in valued:
-            for name, number in _NAMED_VALUE.findall(" " + line.text[1:]):  # not the carriage control
-                name = " ".join(name.split())
+            items = self.named_values.get(line.text)  # section pages repeat their lines in each case
+            if items is None:
+                items = self.named_values[line.text] = [
+                    (" ".join(name.split()), to_float(number))
+                    for name, number in _NAMED_VALUE.findall(" " + line.text[1:])]  # not the carriage control
+            for name, value in items:
                 if crest is not None and line.number > crest and not name.startswith("CREST CRITICAL"):
                     name = f"CREST CRITICAL {name}"
-                values.setdefault(name, to_float(number))
+                values.setdefault(name, value)
         values.update(auxiliary_values)
-        slopes = _section_slopes(valued)
+        slopes = _section_slopes(valued) if "LIFT-CURVE-SLOPE" in page_text else None
         if slopes is not None:
             tables.append(slopes)
         return Page(title=title, configuration=configuration, heading=tuple(heading[1:]),
@@ -600,21 +603,31 @@ def _row_after(rest: list[Line]) -> Line | None:
 def _alerting(lines: list[Line], text: str | None = None) -> list[Line]:
     """The lines holding one of DATCOM's alert words, in any case (``text``: the lines joined, if at hand)."""
     upper = ("\n".join(line.text for line in lines) if text is None else text).upper()
-    return _matching_lines(_ALERT, lines, upper)
+    return _lines_with(_ALERT_WORDS, lines, upper)
 
 
-def _matching_lines(pattern: re.Pattern, lines: list[Line], text: str) -> list[Line]:
-    """The lines in which ``pattern`` matches, in order; ``text`` is their texts joined by newlines.
+def _lines_with(words: tuple[str, ...], lines: list[Line], text: str) -> list[Line]:
+    """The lines holding any of ``words``, in order; ``text`` is their texts joined by newlines.
 
-    One search over the whole text instead of one per line: most lines of a page
-    hold no match.
+    Each word is found with ``str.find`` over the whole text, from line to line:
+    most lines of a page hold none (a regex alternation tried at every character
+    was ten times slower).
     """
+    positions = []
+    for word in words:
+        position = text.find(word)
+        while position >= 0:
+            positions.append(position)
+            end = text.find("\n", position)
+            position = text.find(word, end) if end >= 0 else -1
+    if not positions:
+        return []
+    positions.sort()
     found: list[Line] = []
-    index = position = 0
-    for match in pattern.finditer(text):
-        start = match.start()
-        index += text.count("\n", position, start)
-        position = start
+    index = previous = 0
+    for position in positions:
+        index += text.count("\n", previous, position)
+        previous = position
         if not found or found[-1] is not lines[index]:
             found.append(lines[index])
     return found
@@ -738,9 +751,9 @@ def _auxiliary(lines: list[Line]) -> tuple[dict[str, float], list[Table]]:
                 i += used
                 continue
         elif body and not _ROW_START.match(body) and "=" not in body:
-            names = _words(text)
             row_index = next((j for j in range(i + 1, min(i + 3, len(lines))) if texts[j][1:].strip()), None)
-            if len(names) >= 2 and row_index is not None:
+            names = _words(text) if row_index is not None and _may_be_row(texts[row_index]) else []
+            if len(names) >= 2:
                 cells, is_row = row_cells(texts[row_index])
                 if is_row and cells and len(cells) <= len(names):
                     placed = assign(cells, boundaries([centre for _, centre in names]))
@@ -755,6 +768,13 @@ def _auxiliary(lines: list[Line]) -> tuple[dict[str, float], list[Table]]:
 
 
 _ROW_START = re.compile(r"[-+.\d]")
+_CELL_STARTS = frozenset("-+.0123456789NnI*")  # the characters a cell of cells.row_cells starts with
+
+
+def _may_be_row(text: str) -> bool:
+    """False when the printed line ``text`` cannot be a row of cells: its first character is no cell's."""
+    content = text[1:].lstrip(" ")
+    return not content or content[0] in _CELL_STARTS
 _FAIRING = re.compile(r"\*\*\* (.+) DATA FAIRING \*\*\*")
 
 
@@ -767,7 +787,7 @@ def _alpha_table(lines: list[Line], index: str = "ALPHA", kind: str = "auxiliary
     first = _words(lines[0].text)
     second_line = lines[1].text
     start = 1
-    if second_line[1:].strip() and not row_cells(second_line)[1]:
+    if second_line[1:].strip() and not (_may_be_row(second_line) and row_cells(second_line)[1]):
         for word, centre in _words(second_line):
             j = min(range(len(first)), key=lambda k: abs(first[k][1] - centre))
             first[j] = (first[j][0] + word, first[j][1])

@@ -189,12 +189,8 @@ class FixedLayout:
             return None
         columns = []
         for texts in zip(*rows):
-            values = None
-            if texts[-1].strip():  # a blank last cell (a first-row-only column) would only raise
-                try:
-                    values = list(map(float, texts))
-                except ValueError:
-                    pass
+            # a blank last cell (a first-row-only column) would only raise
+            values = _floats(texts) if texts[-1].strip() else None
             if values is not None:
                 total = sum(values)
                 if total - total == 0.0 and max(map(abs, values)) < FILL:  # all finite, no fill value
@@ -217,6 +213,21 @@ class FixedLayout:
             values_, missing = zip(*cells)
             columns.append((values_, missing))
         return columns
+
+
+_BARE_EXPONENT = re.compile(r"(?<=[\d.])(?=[-+]\d)")  # where an exponent without E starts: 5.416-002
+
+
+def _floats(texts: tuple[str, ...]) -> list[float] | None:
+    """The numbers of a column's fields when every field holds one (E-less exponents too), else None."""
+    try:
+        return list(map(float, texts))
+    except ValueError:
+        pass
+    try:  # one build prints every number as 5.416-002: insert the E in one pass over the column
+        return list(map(float, _BARE_EXPONENT.sub("E", "\n".join(texts)).split("\n")))
+    except ValueError:
+        return None
 
 
 def header_centres(line: str, names: list[str]) -> list[float]:

@@ -13,6 +13,7 @@ output (empty, truncated, cut inside a table, garbage) raises
 from __future__ import annotations
 
 import re
+from itertools import repeat
 from typing import NamedTuple
 
 from lark import Token, Tree
@@ -641,7 +642,8 @@ def _text_lines(text: str, first: int) -> list[Line]:
     """The lines of ``text`` (each ending in a newline), numbered from ``first``."""
     texts = text.split("\n")
     texts.pop()
-    return list(map(Line, range(first, first + len(texts)), texts))
+    # tuple.__new__ makes each Line in C: Line(number, text) runs the namedtuple's Python __new__.
+    return list(map(tuple.__new__, repeat(Line), zip(range(first, first + len(texts)), texts)))
 
 
 _LABELLED_ROW = re.compile(r"^0 ([A-Z][A-Z0-9 .,()/\-]*?[A-Z.)])\s{2,}(\S.*)$")

@@ -24,13 +24,19 @@ def outputs(corpus: Path) -> list[Path]:
     return sorted(p for p in corpus.rglob("*") if p.is_file() and (p.suffix == ".out" or p.name == "for006.dat"))
 
 
-def best_of(repeat: int, work) -> float:
-    times = []
+def best_of_each(repeat: int, *works) -> list[float]:
+    """The best time of each of ``works`` over ``repeat`` rounds, each round running them all in turn.
+
+    Interleaved, so that every figure sees the same machine: on a shared machine
+    the speed drifts by several percent over the seconds a benchmark takes.
+    """
+    best = [float("inf")] * len(works)
     for _ in range(repeat):
-        start = time.perf_counter()
-        work()
-        times.append(time.perf_counter() - start)
-    return min(times)
+        for i, work in enumerate(works):
+            start = time.perf_counter()
+            work()
+            best[i] = min(best[i], time.perf_counter() - start)
+    return best
 
 
 def measure(files: list[Path], repeat: int) -> tuple[float, float, float]:
@@ -50,7 +56,8 @@ def measure(files: list[Path], repeat: int) -> tuple[float, float, float]:
         for _, text in texts:
             [float(x) for x in NUMBER.findall(text)]
 
-    return megabytes, best_of(repeat, read_all), best_of(repeat, baseline)
+    t_read, t_base = best_of_each(repeat, read_all, baseline)
+    return megabytes, t_read, t_base
 
 
 def main() -> int:

@@ -269,3 +269,16 @@ def test_reading_leaves_the_garbage_collector_as_it_was(enabled):
         assert gc.isenabled() is enabled
     finally:
         (gc.enable if was else gc.disable)()
+
+
+@needs_corpus
+def test_auxiliary_tables_name_their_header_line_on_pages_printed_again():
+    """A page printed again (each case of a SAVE chain) is read once; its tables still name their own lines."""
+    path = CORPUS / "published" / "CessnaCitationIIModel550" / "Citation.out"
+    lines = path.read_bytes().decode("latin-1").replace("\r\n", "\n").split("\n")
+    tables = [table for case in read_out(path).cases for page in case.pages for table in page.tables
+              if table.kind == "auxiliary"]
+    assert len(tables) == 30 and len({table.line for table in tables}) == 30
+    assert len({tuple(table.index.values) + tuple(table.columns) for table in tables}) < 30  # repeats
+    for table in tables:
+        assert lines[table.line - 1].split()[:1] == ["ALPHA"], f"{path.name}:{table.line}"

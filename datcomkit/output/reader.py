@@ -126,6 +126,7 @@ class OutputBuilder:
         self.condition_values: dict[tuple[tuple[str, str, str], str], dict] = {}
         self.fltcon_schedules: dict[str, tuple[tuple[float, ...] | None, int | None]] = {}
         self.named_values: dict[str, list[tuple[str, float]]] = {}  # a line's NAME = value items
+        self.auxiliary_pages: dict[tuple[str, tuple[int, ...]], tuple[int, dict[str, float], list[Table]]] = {}
 
     def error(self, message: str, line: Line | int) -> OutputError:
         number = line.number if isinstance(line, Line) else line
@@ -240,6 +241,17 @@ class OutputBuilder:
         schedule = self.schedule
         if not schedule:
             return
+        if alphas != schedule[:len(alphas)] or len(alphas) > len(schedule):  # else: printed as scheduled
+            self._check_rows(what, alphas, missing, first_line)
+        last = first_line + len(alphas) - 1
+        if len(alphas) < len(schedule) and last >= self.last_content_line:
+            raise self.error(f"the {what} has {len(alphas)} of the case's {len(schedule)} "
+                             "angles of attack and the file ends there: it is cut", last)
+
+    def _check_rows(self, what: str, alphas: tuple[float, ...], missing: tuple[Missing | None, ...],
+                    first_line: int) -> None:
+        """OutputError at the first ALPHA row that is not the schedule's angle there (to printing precision)."""
+        schedule = self.schedule
         for i, (alpha, why) in enumerate(zip(alphas, missing)):
             expected = schedule[i] if i < len(schedule) else None
             if i >= len(schedule) or (why is None and expected is not None
@@ -247,10 +259,6 @@ class OutputBuilder:
                 raise self.error(f"the {what}'s row {i + 1} is ALPHA={alpha:g} but the case's "
                                  f"schedule has {expected if expected is not None else 'no angle'} "
                                  "there: a row is missing or the table is garbled", first_line + i)
-        last = first_line + len(alphas) - 1
-        if len(alphas) < len(schedule) and last >= self.last_content_line:
-            raise self.error(f"the {what} has {len(alphas)} of the case's {len(schedule)} "
-                             "angles of attack and the file ends there: it is cut", last)
 
     def _diagnose(self, line: Line, case: int | None, out: list[Diagnostic]) -> None:
         text = line.text[1:].strip()
@@ -303,7 +311,7 @@ class OutputBuilder:
         title = heading[0] if heading else ""
         auxiliary_values: dict[str, float] = {}
         if title == "CONFIGURATION AUXILIARY AND PARTIAL OUTPUT":
-            auxiliary_values, aux_tables = _auxiliary(text_lines)
+            auxiliary_values, aux_tables = self._auxiliary(text_lines, page_text)
             tables += aux_tables
         if title == "SPECIAL CONTROL METHODS":
             table, labels, words = _labelled_rows("transverse_jet", text_lines)
@@ -334,6 +342,23 @@ class OutputBuilder:
         return Page(title=title, configuration=configuration, heading=tuple(heading[1:]),
                     condition=condition, deriv=deriv, tables=tuple(tables), matrices=tuple(matrices),
                     values=values, notes=tuple(notes), line=banner.line)
+
+    def _auxiliary(self, lines: list[Line], text: str) -> tuple[dict[str, float], list[Table]]:
+        """:func:`_auxiliary` of a page's text lines (``text``: them joined), once per different page of a file.
+
+        Each case of a SAVE chain prints its auxiliary pages again; a page of the same
+        lines, spaced alike, gives the same values and tables, moved to its lines.
+        """
+        first_line = lines[0].number
+        key = (text, tuple(line.number - first_line for line in lines))  # the lines and their spacing
+        seen = self.auxiliary_pages.get(key)
+        if seen is None:
+            values, tables = _auxiliary(lines)
+            self.auxiliary_pages[key] = (first_line, values, tables)
+            return values, tables
+        first, values, tables = seen
+        shift = first_line - first
+        return values, [table.model_copy(update={"line": table.line + shift}) for table in tables]
 
     def _conditions(self, tree: Tree) -> tuple[FlightCondition, list[Line]]:
         rule, names, *rest = tree.children

@@ -282,3 +282,13 @@ def test_auxiliary_tables_name_their_header_line_on_pages_printed_again():
     assert len({tuple(table.index.values) + tuple(table.columns) for table in tables}) < 30  # repeats
     for table in tables:
         assert lines[table.line - 1].split()[:1] == ["ALPHA"], f"{path.name}:{table.line}"
+
+
+def test_a_matrix_row_is_read_after_its_carriage_control():
+    """Column 1 is carriage control, never a cell: a row printed double-spaced ('0') reads as one printed single."""
+    lines = FREYA.split("\n")
+    row = next(i for i, line in enumerate(lines) if line.startswith("     0.0        3.68E-03"))
+    lines[row] = "0" + lines[row][1:]
+    spaced = reads_out("\n".join(lines)).cases[0].matrices("induced_drag")[0][1]
+    plain = reads_out(FREYA).cases[0].matrices("induced_drag")[0][1]
+    assert spaced.rows == plain.rows and spaced.values == plain.values

@@ -123,9 +123,10 @@ class OutputBuilder:
         self.last_content_line = text.rstrip().count("\n") + 1
         self.condition_layouts: dict[tuple[str, str, str], tuple[list[float], list[str]]] = {}
         self.decoded_blocks: dict[tuple[str, tuple[str, ...], str], tuple[Column, dict[str, Column]]] = {}
-        self.condition_values: dict[tuple[tuple[str, str, str], str], dict] = {}
+        self.conditions: dict[tuple[tuple[str, str, str], str], FlightCondition] = {}
         self.fltcon_schedules: dict[str, tuple[tuple[float, ...] | None, int | None]] = {}
         self.named_values: dict[str, list[tuple[str, float]]] = {}  # a line's NAME = value items
+        self.header_bounds: dict[tuple[str, tuple[str, ...]], list[float]] = {}
         self.auxiliary_pages: dict[tuple[str, tuple[int, ...]], tuple[int, dict[str, float], list[Table]]] = {}
 
     def error(self, message: str, line: Line | int) -> OutputError:
@@ -178,7 +179,7 @@ class OutputBuilder:
             if isinstance(child, Token):
                 echo_lines = _lines(child)
             elif child.data == "dimensions":
-                dimension_line = _lines(child.children[0])[0]
+                dimension_line = _line(child.children[0])
                 if len(child.children) > 1:
                     after_dimensions = _lines(child.children[1])
             else:
@@ -295,7 +296,7 @@ class OutputBuilder:
                 header = child.children[0]
                 body = child.children[1] if len(child.children) > 1 else None
                 unit = _last_unit(text_lines)
-                result, rest = self._table(child.data, _lines(header)[0], body, text_lines, unit)
+                result, rest = self._table(child.data, _line(header), body, text_lines, unit)
                 if isinstance(result, Matrix):
                     matrices.append(result)
                 elif result is not None:
@@ -363,7 +364,7 @@ class OutputBuilder:
     def _conditions(self, tree: Tree) -> tuple[FlightCondition, list[Line]]:
         rule, names, *rest = tree.children
         lines = _lines(rest[0]) if rest else []
-        names_line = _lines(names)[0]
+        names_line = _line(names)
         if len(lines) < 3:
             raise self.error("flight-condition block cut short: expected the NUMBER and units lines "
                              "and the values row", names_line)
@@ -385,16 +386,17 @@ class OutputBuilder:
                 raise self.error(f"the flight-condition units line holds {unknown[0]!r}, not a unit DATCOM "
                                  "prints: the header is garbled", units_line)
             layout = self.condition_layouts[key] = (bounds, units)
-        values = self.condition_values.get((key, values_line.text))  # pages repeat their condition
-        if values is None:
+        condition = self.conditions.get((key, values_line.text))  # pages repeat their condition
+        if condition is None:
             bounds, units = layout
             cells = assign(split_cells(values_line.text, 1), bounds)
             if cells is None:
                 raise self.error("the flight-condition values do not fit under their headers", values_line)
             values = {field: value for field, (value, _) in zip(CONDITION_FIELDS, cells)}
-            values["units"] = dict(zip(CONDITION_FIELDS, units))
-            self.condition_values[(key, values_line.text)] = values
-        condition = FlightCondition(**values, line=values_line.number)
+            condition = FlightCondition(**values, units=dict(zip(CONDITION_FIELDS, units)), line=values_line.number)
+            self.conditions[(key, values_line.text)] = condition
+        elif condition.line != values_line.number:
+            condition = condition.model_copy(update={"line": values_line.number})
         return condition, lines[3:]
 
     # ---- tables -------------------------------------------------------------------
@@ -449,10 +451,13 @@ class OutputBuilder:
         """The table under ``header`` whose columns are ``names`` (as printed; ``labels`` name them
         in the table when a header repeats a name)."""
         labels = labels or names
-        try:
-            bounds = boundaries(header_centres(header.text, names))
-        except ValueError as error:
-            raise self.error(f"unreadable {kind} table header: {error}", header) from None
+        bounds = self.header_bounds.get((header.text, tuple(names)))  # a file prints each header many times
+        if bounds is None:
+            try:
+                bounds = boundaries(header_centres(header.text, names))
+            except ValueError as error:
+                raise self.error(f"unreadable {kind} table header: {error}", header) from None
+            self.header_bounds[(header.text, tuple(names))] = bounds
         layout = FIXED_LAYOUTS.get(kind)
         if layout is not None and token is not None:
             fast = self._fixed_rows(kind, header, token, names, units, layout)
@@ -548,20 +553,24 @@ class OutputBuilder:
                     break
                 used += 1
                 continue
-            cells = _plain_cells(line.text)
-            if cells is None:
+            numbers = _plain_numbers(line.text[1:])
+            if numbers is not None:
+                row_values, row_missing = tuple(numbers), (None,) * len(numbers)
+            else:
                 cells, is_row = row_cells(line.text)
                 if not cells or not is_row:
                     break
-            if len(cells) - 1 > len(deltas):
-                raise self.error(f"a row of the {kind} matrix has {len(cells) - 1} values for "
+                row_values = tuple(cell[0] for cell in cells)
+                row_missing = tuple(cell[1] for cell in cells)
+            blank = len(deltas) + 1 - len(row_values)
+            if blank < 0:
+                raise self.error(f"a row of the {kind} matrix has {len(row_values) - 1} values for "
                                  f"{len(deltas)} deflections", line)
             if not rows:
                 first_row = line.number
-            rows.append(cells[0][0])
-            filled = cells[1:] + [(NAN, Missing.BLANK, 0.0)] * (len(deltas) - len(cells) + 1)
-            values.append(tuple(cell[0] for cell in filled))
-            missing.append(tuple(cell[1] for cell in filled))
+            rows.append(row_values[0])
+            values.append(row_values[1:] + (NAN,) * blank)
+            missing.append(row_missing[1:] + (Missing.BLANK,) * blank)
             used += 1
         if not rows:
             return None, body[used:]
@@ -657,6 +666,11 @@ def _lines_with(words: tuple[str, ...], lines: list[Line], text: str) -> list[Li
         if not found or found[-1] is not lines[index]:
             found.append(lines[index])
     return found
+
+
+def _line(token: Token) -> Line:
+    """The one line of a landmark token (every terminal but LINES is one line, newline included)."""
+    return Line(token.line, str(token)[:-1])
 
 
 def _lines(token: Token) -> list[Line]:
@@ -850,15 +864,16 @@ def _alpha_table(lines: list[Line], index: str = "ALPHA", kind: str = "auxiliary
     return Table(kind=kind, index=index_column, columns=columns, line=lines[0].number), used
 
 
-def _plain_cells(text: str) -> list | None:
-    """The cells of a row of blank-separated plain numbers (the common case), else None."""
+def _plain_numbers(text: str) -> list[float] | None:
+    """The numbers of a row of blank-separated finite numbers (the common case), else None."""
     try:
-        values = [float(word) for word in text.split()]
+        numbers = list(map(float, text.split()))
     except ValueError:
         return None
-    if not values or not all(-FILL < value < FILL for value in values):
+    total = sum(numbers)
+    if not numbers or total - total != 0.0 or max(map(abs, numbers)) >= FILL:  # NaN, Inf, the fill value
         return None
-    return [(value, None, 0.0) for value in values]
+    return numbers
 
 
 def _last_unit(lines: list[Line]) -> str | None:

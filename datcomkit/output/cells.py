@@ -224,6 +224,8 @@ def _floats(texts: tuple[str, ...]) -> list[float] | None:
         return list(map(float, texts))
     except ValueError:
         pass
+    if _BARE_EXPONENT.search(texts[0]) is None:  # markers, blanks: cell by cell
+        return None
     try:  # one build prints every number as 5.416-002: insert the E in one pass over the column
         return list(map(float, _BARE_EXPONENT.sub("E", "\n".join(texts)).split("\n")))
     except ValueError:

@@ -292,3 +292,30 @@ def test_a_matrix_row_is_read_after_its_carriage_control():
     spaced = reads_out("\n".join(lines)).cases[0].matrices("induced_drag")[0][1]
     plain = reads_out(FREYA).cases[0].matrices("induced_drag")[0][1]
     assert spaced.rows == plain.rows and spaced.values == plain.values
+
+
+class _Forgetful(dict):
+    """A dict that keeps nothing: every lookup of a cache misses."""
+
+    def __setitem__(self, key, value) -> None:
+        pass
+
+
+def read_without_caches(text: str, source: str):
+    """``reads_out(text, source)`` with every per-file cache of the reader forgetting what it is given."""
+    from datcomkit.output.reader import OutputBuilder, parse_output_text
+
+    text = text.replace("\r\n", "\n") + ("" if text.endswith("\n") else "\n")
+    builder = OutputBuilder(text, source)
+    for name in OutputBuilder.CACHES:
+        assert isinstance(getattr(builder, name), dict)
+        setattr(builder, name, _Forgetful())
+    return builder.build(parse_output_text(text))
+
+
+@pytest.mark.parametrize("path", [SAMPLES / "freya.out", SAMPLES / "ux6.out",
+                                  *(p for p in OUTPUTS if "Citation" in p.name or "own_transport" in p.name)],
+                         ids=lambda p: p.name if p.is_relative_to(SAMPLES) else str(p.relative_to(CORPUS)))
+def test_the_per_file_caches_never_change_what_is_read(path):
+    text = path.read_bytes().decode("latin-1").replace("\r\n", "\n")
+    assert read_without_caches(text, path.name).model_dump_json() == reads_out(text, path.name).model_dump_json()

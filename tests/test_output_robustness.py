@@ -34,6 +34,20 @@ def test_damaged_output_reads_or_raises_output_error(text):
     assert time.perf_counter() - start < 5  # generous: a normal read of this file takes ~10 ms
 
 
+@settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(damaged())
+def test_damaged_output_reads_the_same_without_the_per_file_caches(text):
+    from tests.test_output_reader import read_without_caches
+
+    def outcome(read):
+        try:
+            return read(text, "damaged.out").model_dump_json()
+        except OutputError as error:
+            return (error.line, error.column, error.message)
+
+    assert outcome(read_without_caches) == outcome(reads_out)
+
+
 def test_a_row_of_another_table_inside_a_fixed_field_table_is_an_error_not_a_hang():
     # Found by the test above: a static-table row in the section table once made the
     # fixed-field row pattern try every split of the line into the seven fields.

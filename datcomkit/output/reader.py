@@ -111,7 +111,16 @@ def _expected(error: UnexpectedInput) -> str:
 
 
 class OutputBuilder:
-    """Builds a :class:`DatcomOutput` from one parse of one file."""
+    """Builds a :class:`DatcomOutput` from one parse of one file.
+
+    A file prints much of itself again (each case of a SAVE chain, each Mach number):
+    the attributes named in ``CACHES`` keep what was decoded from a text, by that
+    text, for the rest of the file.  They never change what is read
+    (``tests/test_output_reader.py`` reads with them forgetting everything).
+    """
+
+    CACHES = ("condition_layouts", "decoded_blocks", "conditions", "fltcon_schedules", "named_values",
+              "header_bounds", "auxiliary_pages")
 
     def __init__(self, text: str, source: str | None) -> None:
         self.text = text
@@ -221,9 +230,10 @@ class OutputBuilder:
         if not groups:
             return
         text = "\n".join(groups) + "\n"
-        if text not in self.fltcon_schedules:  # cases of one file often repeat their $FLTCON
-            self.fltcon_schedules[text] = fltcon_schedule(text)
-        schedule, nalpha = self.fltcon_schedules[text]
+        known = self.fltcon_schedules.get(text)  # cases of one file often repeat their $FLTCON
+        if known is None:
+            known = self.fltcon_schedules[text] = fltcon_schedule(text)
+        schedule, nalpha = known
         if schedule is None and nalpha is None:
             return
         alphas = list(schedule or self.schedule)

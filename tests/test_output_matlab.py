@@ -341,3 +341,61 @@ def test_transverse_jet_fields():
     assert list(case["propelwt"]) == [0.0, 1.72, 3.44, 4.30, 4.63]  # ex10.out:135
     assert case["blayer"] == ["TURB", "TURB", "TURB", "TURB", "LAM"]
     assert all(len(case[field]) == 5 for field in ("locmach", "reynum", "jetpres", "massflow", "vacthr"))
+
+
+# ---- auxiliary and partial output (PART) -----------------------------------------------------
+
+AUXILIARY_SHAPES = {"wetarea_b": "run", "area_w_tt": "run", "friccoeff_vf_o": "run", "cla_b_ht": "run",
+                    "lemac": "condition", "sidewash": "condition", "cmothetah": "condition",
+                    "clbm14_bht": "condition", "dragdiv": "condition", "hiv_b_w": "alpha",
+                    "despdalpeff": "alpha", "clalp_w": 5, "cd0mach": 4}
+
+
+def test_freya_auxiliary_fields(freya):
+    case = freya[0]
+    shapes = {"run": (1, 1, 1), "condition": (1, 1), "alpha": (13, 1, 1), 5: (5, 1, 1), 4: (4, 1, 1)}
+    for field, shape in AUXILIARY_SHAPES.items():
+        assert case[field].shape == shapes[shape], field
+    # freya.out:245, under WETTED AREA XCG ZCG BASE AREA ZERO LIFT DRAG BASE DRAG FRICTION DRAG PRESSURE DRAG
+    assert [case[f][0, 0, 0] for f in ("wetarea_b", "xcg_b", "zcg_b", "basearea_b", "cd0_b", "basedrag_b",
+                                       "fricdrag_b")] == [0.06615, 0.17, 0.0, 0.05, 0.03292, 0.02257, 0.01035]
+    assert_nan(case["presdrag_b"])  # NA
+    assert case["lemac"][0, 0] == 0.09  # freya.out:248 XCG RELATIVE TO THEORETICAL LEADING EDGE MAC
+    # freya.out:259, the wing's TOTAL EXPOSED row
+    assert [case[f"{p}_w_te"][0, 0, 0] for p in ("area", "taperratio", "aspectratio", "qcsweep", "mac", "qcmac",
+                                                 "ymac", "cd0", "friccoeff")] == [
+        0.2716, 0.758, 1.856, 23.965, 0.385, 0.195, 0.219, 0.0128, 0.00541]
+    assert_nan(case["area_ht_tt"])  # freya has no horizontal tail
+    # freya.out:270
+    assert [case[f][0, 0, 0] for f in ("cla_b_w", "cla_w_b", "k_b_w", "k_w_b", "xacc_b_w")] == [
+        0.00686, 0.04499, 0.1675, 1.099, 0.3277]
+    assert case["clpgammacl0"][0, 0] == -0.18983 and case["cnptheta"][0, 0] == -0.00091741  # freya.out:292
+    assert case["clbgamma"][0, 0] == -0.9883e-04 and math.isnan(case["cmothetah"][0, 0])  # freya.out:296, NA
+    assert np.all(case["hiv_b_w"] == 0.0)  # freya.out:276-288
+    assert case["gamma"][4, 0, 0] == 0.0 and math.isnan(case["gamma"][5, 0, 0])  # freya.out:281: NDM at 6 deg
+    assert_nan(case["hiv_w_h"])  # NA
+
+
+def test_transport_interference_and_sidewash(transport):
+    case = transport[0]  # LOOP 1: Mach 0.2 at 0 ft is the pair (0, 0)
+    # own_transport_ft.out:538-539
+    assert [case[f][0, 0, 0] for f in ("cla_b_ht", "cla_ht_b", "k_b_ht", "k_ht_b")] == [
+        0.00272, 0.01856, 0.1605, 1.095]
+    assert case["sidewash"][0, 0] == 1.2478795  # own_transport_ft.out:539
+    assert_nan(case["sidewash"][0, 1])  # off the LOOP 1 diagonal
+
+
+def test_transonic_data_fairing_fields():
+    case = load("ex2")[0]  # LOOP 1: Mach 0.9 at 2000 ft is the pair (1, 1)
+    # ex2.out:251-264, *** WING DATA FAIRING ***
+    assert case["cdlcl2_w"][1, 1] == 0.3584 and case["clbcl_w"][1, 1] == -0.003941
+    assert case["fmach0_w"][1, 1] == 0.9474 and case["macha_w"][1, 1] == 1.032
+    assert case["clab_w"][1, 1] == 0.02162 and case["clbm06_w"][1, 1] == -0.004594
+    assert list(case["clalpmach_w"][:, 1, 1]) == [0.75, 0.962, 1.032, 1.102, 1.4]
+    assert list(case["clalp_w"][:, 1, 1]) == [0.0266, 0.02544, 0.02266, 0.02162, 0.02414]
+    assert_nan(case["clalp_w"][:, 0, 0])  # Mach 0.6 is subsonic: no fairing printed
+    case = load("ex3")[0]
+    # ex3.out:743-749, *** BODY-WING-HORIZONTAL TAIL DATA FAIRING *** at Mach 0.8
+    assert case["dragdiv"][1, 0] == 0.931
+    assert list(case["cd0mach"][:, 1, 0]) == [0.6, 0.7, 1.1, 1.4]
+    assert list(case["cd0"][:, 1, 0]) == [0.01702, 0.01701, 0.02324, 0.02262]

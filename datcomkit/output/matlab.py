@@ -53,6 +53,24 @@ Fields of each case (lower case, as in MATLAB):
   aliht_tailtrim cl_tailtrim cd_tailtrim cm_tailtrim hm_tailtrim`` and, for the
   aircraft at trim incidence, ``cl_trimi cd_trimi``.
 
+* auxiliary and partial output (PART), when the case prints its pages, every field NaN
+  where not printed, in the units printed: per flight condition and run ``[nmach, nalt,
+  nrun]`` (nrun 2 with HYPERS, else 1; the k-th page of a condition printing a name fills
+  run k) the body ``wetarea_b xcg_b zcg_b basearea_b cd0_b basedrag_b fricdrag_b
+  presdrag_b``, the planforms ``area taperratio aspectratio qcsweep mac qcmac ymac cd0
+  friccoeff`` as ``<property>_<surface>_<part>`` (surface ``w ht vt vf``, part ``tt ti te
+  ei o``: total theoretical, theoretical inboard, total exposed, exposed inboard, outboard)
+  and the interference terms ``cla_b_w cla_w_b k_b_w k_w_b xacc_b_w`` (and ``_ht``:
+  ``cla_b_ht cla_ht_b k_b_ht k_ht_b xacc_b_ht``); per flight condition ``[nmach, nalt]``
+  ``lemac`` (the XCG RELATIVE TO THEORETICAL LEADING EDGE MAC line), ``sidewash``, the
+  dynamic-derivative incrementals ``clpgammacl0 clpgammaclp cnptheta cypgamma cypcl
+  clbgamma cmothetaw cmothetah``, the transonic data fairing of the wing and tail
+  (``cdlcl2 clbcl fmach0 fmach macha machb claa clab clbm06 clbm14`` with ``_w``, ``_ht``),
+  of the body combinations (``clbcl clbclmfb clbm14 cnam14`` with ``_wb``, ``_bht``) and
+  the aircraft's ``dragdiv``; over ALPHA ``[nalpha, nmach, nalt]`` ``hiv_b_w hiv_w_h hiv_b_h
+  gamma gamma2pialpvr espeff despdalpeff``; and the fairing tables ``clalpmach_w clalp_w
+  clalpmach_ht clalp_ht`` ``[5, nmach, nalt]`` and ``cd0mach cd0`` ``[4, nmach, nalt]``.
+
 Placement: a page's values go to the Mach and altitude indices whose schedule
 values (FLTCON MACH and ALT) match the page's printed flight condition to the
 printed precision (Mach 3 decimals, altitude 2); rows go to the ALPHA schedule
@@ -73,8 +91,9 @@ Where a case's echo cannot be read as a card (DATCOM echoes rejected cards too),
 schedules, deflections and flags are taken from what the case printed
 (``save`` is then False, ``loop`` guessed from the order of the printed conditions).
 
-Not converted (MATLAB has fields for some of them): pages in ground effect, auxiliary and
-partial output, and the per-deflection (CL)ROLL table DATCOM prints for STYPE 5
+Not converted (MATLAB has fields for some of them): pages in ground effect, the control
+and trim tab tables of $CONTAB (``fc_con fhmcoeff_*``: no output of the corpus prints one),
+and the per-deflection (CL)ROLL table DATCOM prints for STYPE 5
 at transonic Mach numbers (it has no ALPHA axis; ``clroll`` stays NaN there).
 """
 
@@ -129,6 +148,52 @@ TRIM_LAYOUTS = [
                "cm_tailtrim": "CM AT TRIM", "hm_tailtrim": "HM AT TRIM"}),
     (None, {"cl_trimi": "CL", "cd_trimi": "CD"}),  # ALPHA CD CL: the aircraft at trim incidence
 ]
+
+# MATLAB's auxiliary and partial output (PART) fields, by the names the reader gives DATCOM's print.
+# Per flight condition and run ([nmach, nalt, nrun]): body, planform and interference properties.
+BODY_FIELDS = {"wetarea_b": "WETTED AREA", "xcg_b": "XCG", "zcg_b": "ZCG", "basearea_b": "BASE AREA",
+               "cd0_b": "ZERO LIFT DRAG", "basedrag_b": "BASE DRAG", "fricdrag_b": "FRICTION DRAG",
+               "presdrag_b": "PRESSURE DRAG"}
+PLANFORM_SURFACES = {"w": "WING", "ht": "HORIZONTAL TAIL", "vt": "VERTICAL TAIL", "vf": "VENTRAL FIN"}
+PLANFORM_PARTS = {"tt": "TOTAL THEORITICAL", "ti": "THEORITICAL INBOARD", "te": "TOTAL EXPOSED",
+                  "ei": "EXPOSED INBOARD", "o": "OUTBOARD"}  # "THEORITICAL": DATCOM's spelling
+PLANFORM_PROPERTIES = {"area": "AREA", "taperratio": "TAPER RATIO", "aspectratio": "ASPECT RATIO",
+                       "qcsweep": "QUARTER CHORD SWEEP", "mac": "MAC", "qcmac": "X(MAC)", "ymac": "Y(MAC)",
+                       "cd0": "ZERO LIFT DRAG", "friccoeff": "FRICTION COEFFICIENT"}
+INTERFERENCE_FIELDS = {"cla_b_w": "CLA-B(W)", "cla_w_b": "CLA-W(B)", "k_b_w": "K-B(W)", "k_w_b": "K-W(B)",
+                       "xacc_b_w": "XAC/C-B(W)", "cla_b_ht": "CLA-B(H)", "cla_ht_b": "CLA-H(B)",
+                       "k_b_ht": "K-B(H)", "k_ht_b": "K-H(B)", "xacc_b_ht": "XAC/C-B(H)"}
+RUN_FIELDS = {**BODY_FIELDS, **INTERFERENCE_FIELDS, **{
+    f"{prop}_{s}_{part}": f"{surface} {label} {name}"
+    for s, surface in PLANFORM_SURFACES.items() for part, label in PLANFORM_PARTS.items()
+    for prop, name in PLANFORM_PROPERTIES.items()}}
+# Per flight condition ([nmach, nalt]): wash and rate terms, and the transonic data fairing of each
+# surface (the reader names those "<SURFACE> DATA FAIRING <NAME>").
+FAIRING_SURFACES = {"w": "WING", "ht": "HORIZONTAL TAIL", "wb": "WING-BODY", "bht": "HORIZONTAL TAIL-BODY"}
+PANEL_FAIRING = {"cdlcl2": "CDL/CL**2", "clbcl": "CLB/CL", "fmach0": "FORCE BREAK MACH NUMBER (ZERO SWEEP)",
+                 "fmach": "FORCE BREAK MACH NUMBER (WITH SWEEP)", "macha": "MACH(A)", "machb": "MACH(B)",
+                 "claa": "CLA(A)", "clab": "CLA(B)", "clbm06": "(CLB/CL)M=0.6", "clbm14": "(CLB/CL)M=1.4"}
+BODY_FAIRING = {"clbcl": "CLB/CL", "clbclmfb": "(CLB/CL)MFB", "clbm14": "(CLB/CL)M=1.4", "cnam14": "(CNA)M=1.4"}
+TOTAL_FAIRING = "BODY-WING-HORIZONTAL TAIL DATA FAIRING "  # the whole aircraft's: drag divergence
+CONDITION_FIELDS = {
+    "lemac": "XCG RELATIVE TO THEORETICAL LEADING EDGE MAC", "sidewash": "QV/Q",
+    "clpgammacl0": "CLP(GAMMA=CL=0)", "clpgammaclp": "CLP(GAMMA)/CLP (GAMMA=0)", "cnptheta": "CNP/THETA",
+    "cypgamma": "CYP/GAMMA", "cypcl": "CYP/CL (CL=0)", "clbgamma": "CLB/GAMMA",
+    "cmothetaw": "(CMO/THETA)W", "cmothetah": "(CMO/THETA)H",
+    "dragdiv": TOTAL_FAIRING + "DRAG DIVERGENCE MACH NUMBER",
+    **{f"{field}_{s}": f"{FAIRING_SURFACES[s]} DATA FAIRING {name}"
+       for s in ("w", "ht") for field, name in PANEL_FAIRING.items()},
+    **{f"{field}_{s}": f"{FAIRING_SURFACES[s]} DATA FAIRING {name}"
+       for s in ("wb", "bht") for field, name in BODY_FAIRING.items()}}
+# Over ALPHA ([nalpha, nmach, nalt]): the columns of the auxiliary ALPHA tables.
+AUXILIARY_ALPHA_FIELDS = {"hiv_b_w": "IV-B(W)", "hiv_w_h": "IV-W(H)", "hiv_b_h": "IV-B(H)",
+                          "gamma": "GAMMA/2*PI*ALPHA*V*R", "gamma2pialpvr": "GAMMA/(2*PI*ALPHA*V*R)T",
+                          "espeff": "(EPSOLN)EFF.", "despdalpeff": "D(EPSOLN)/D(ALPHA) EFF."}
+# Over the Mach numbers a fairing table prints ([index, nmach, nalt]): (Mach field, value field,
+# the column the reader names, the rows MATLAB keeps).
+FAIRING_TABLES = [("clalpmach_w", "clalp_w", "WING DATA FAIRING CL-ALPHA", 5),
+                  ("clalpmach_ht", "clalp_ht", "HORIZONTAL TAIL DATA FAIRING CL-ALPHA", 5),
+                  ("cd0mach", "cd0", TOTAL_FAIRING + "CDO", 4)]
 
 # Matching tolerances: half a unit of the last printed digit (plus rounding slack).
 ALPHA_TOL = 0.05 + 1e-6  # ALPHA and DELTA are printed to 1 decimal (dynamic: 2)
@@ -365,6 +430,8 @@ def _case_dict(case: OutputCase, card: CardCase | None, eff: EffectiveCase) -> d
     if damp:
         out.update(_alpha_tables(case, "dynamic", DYNAMIC_FIELDS, grid, alpha, configurations, shape4))
     out.update(_trim_tables(case, grid, alpha))
+    if any(page.title.startswith("CONFIGURATION AUXILIARY AND PARTIAL OUTPUT") for page in case.pages):
+        out.update(_auxiliary_fields(case, grid, alpha, runs=2 if out["hypers"] else 1))
     out.update(_hypersonic_tables(case, mach, alpha))
     out.update(_transverse_jet(case))
     if highsym:
@@ -445,6 +512,51 @@ def _config(eff: EffectiveCase, card: CardCase | None, case: OutputCase, kinds: 
 
 
 # ---- filling the arrays -------------------------------------------------------------
+
+
+def _auxiliary_fields(case: OutputCase, grid: _Grid, alpha: np.ndarray, runs: int) -> dict[str, np.ndarray]:
+    """The PART fields from the case's AUXILIARY AND PARTIAL OUTPUT pages, NaN where not printed.
+
+    ``RUN_FIELDS`` are ``[nmach, nalt, runs]``: the k-th page of a flight condition that
+    prints a name fills run k (a HYPERS case prints them twice); ``CONDITION_FIELDS``
+    ``[nmach, nalt]`` and ``AUXILIARY_ALPHA_FIELDS`` ``[nalpha, nmach, nalt]`` keep the
+    first page that prints them; ``FAIRING_TABLES`` ``[rows, nmach, nalt]``.
+    """
+    nmach, nalt = len(grid.mach), len(grid.alt)
+    out = {field: np.full((nmach, nalt, runs), math.nan) for field in RUN_FIELDS}
+    out.update({field: np.full((nmach, nalt), math.nan) for field in CONDITION_FIELDS})
+    out.update({field: np.full((len(alpha), nmach, nalt), math.nan) for field in AUXILIARY_ALPHA_FIELDS})
+    for mach_field, value_field, _, rows in FAIRING_TABLES:
+        out[mach_field] = np.full((rows, nmach, nalt), math.nan)
+        out[value_field] = np.full((rows, nmach, nalt), math.nan)
+    printed: dict[tuple[str, int, int], int] = {}  # pages of a flight condition that printed a field
+    for page in case.pages_titled("CONFIGURATION AUXILIARY AND PARTIAL OUTPUT"):
+        cell = grid.locate(page.condition) if not page.in_ground_effect else None
+        if cell is None:
+            continue
+        i, j = cell
+        for fields, runs_of in ((RUN_FIELDS, runs), (CONDITION_FIELDS, 1)):
+            for field, name in fields.items():
+                if name not in page.values:
+                    continue
+                run = printed.get((field, i, j), 0)
+                printed[(field, i, j)] = run + 1
+                if run < runs_of:
+                    out[field][(i, j, run) if fields is RUN_FIELDS else (i, j)] = page.values[name]
+        for table in page.tables:
+            if table.kind == "auxiliary":
+                rows = _match(table.index.values, alpha, ALPHA_TOL)
+                for field, name in AUXILIARY_ALPHA_FIELDS.items():
+                    if name in table.columns and (field, i, j) not in printed:
+                        printed[(field, i, j)] = 1
+                        _put(out[field], rows, table.columns[name].values, lambda k: (k, i, j))
+            elif table.kind == "fairing":
+                for mach_field, value_field, name, n in FAIRING_TABLES:
+                    if name in table.columns and (value_field, i, j) not in printed:
+                        printed[(value_field, i, j)] = 1
+                        out[mach_field][: len(table.index), i, j] = table.index.values[:n]
+                        out[value_field][: len(table.index), i, j] = table.columns[name].values[:n]
+    return out
 
 
 def _transverse_jet(case: OutputCase) -> dict[str, Any]:

@@ -5,7 +5,7 @@ from __future__ import annotations
 import lark
 import pytest
 
-from datcomkit.output.lexer import LandmarkLexer
+from datcomkit.output.lexer import LandmarkLexer, leading_word
 from datcomkit.resources import grammar_text, lalr_parser
 from tests.conftest import CORPUS, SAMPLES
 from tests.test_output_reader import OUTPUTS
@@ -48,3 +48,22 @@ def test_the_tokens_equal_lark_s_own_lexer(lark_lexer, path):
 ])
 def test_edge_cases_equal_lark_s_own_lexer(lark_lexer, text):
     assert landmark_tokens(text) == tokens(lark_lexer.lex(text))
+
+
+@pytest.mark.parametrize(("pattern", "word"), [
+    (r"0 +ALPHA +CLQ +CMQ[^\n]*\n", "ALPHA"),
+    (r"[1 ] *AUTOMATED STABILITY", "AUTOMATED"),
+    (r" -+  FLIGHT CONDITIONS", "-"),  # a repeated character counts once
+    (r"0\(DELTAL-DELTAR\)=[^\n]*\n", "(DELTAL-DELTAR)="),  # escapes, no blanks
+    (r"0? +XS\/C +HS\/C", "XS/C"),
+    (r"[0 ] +DELTA ?=", "DELTA"),
+    (r"0 +D\(CL\)*", "D(CL"),  # an optional last character does not count
+])
+def test_the_first_word_of_each_landmark_is_read_from_its_pattern(pattern, word):
+    assert leading_word("T", pattern) == word
+
+
+@pytest.mark.parametrize("pattern", ["ALPHA +CD", "0? *ALPHA", "0 +A?"])
+def test_a_landmark_without_carriage_control_before_its_word_is_refused(pattern):
+    with pytest.raises(ValueError, match="landmark T"):
+        leading_word("T", pattern)

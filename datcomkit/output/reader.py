@@ -129,7 +129,10 @@ class OutputBuilder:
         self.deriv = "DEG"
         self.dim = "FT"
         self.schedule: tuple[float | None, ...] = ()  # the ALSCHD DATCOM runs, as last echoed
-        self.last_content_line = text.rstrip().count("\n") + 1
+        end = len(text)
+        while end and text[end - 1].isspace():  # the blank tail, without copying the text
+            end -= 1
+        self.last_content_line = text.count("\n", 0, end) + 1
         self.condition_layouts: dict[tuple[str, str, str], tuple[list[float], list[str]]] = {}
         self.decoded_blocks: dict[tuple[str, tuple[str, ...], str], tuple[Column, dict[str, Column]]] = {}
         self.conditions: dict[tuple[tuple[str, str, str], str], FlightCondition] = {}

@@ -67,3 +67,16 @@ def test_row_and_column_decoding_agree():
         assert missing == tuple(row[j][1] for row in by_row)
         assert [v for v, m in zip(values, missing) if m is None] == [row[j][0] for row in by_row
                                                                      if row[j][1] is None]
+
+
+def test_a_column_of_exponents_without_e_is_read_in_one_pass():
+    from datcomkit.output.cells import FixedLayout, to_float
+
+    layout = FixedLayout([7, 16])
+    block = "   -2.05.416-002\n    0.0-4.61+002\n    2.0    .5-01\n"
+    (alphas, _), (values, missing) = layout.columns(block)
+    assert values == tuple(to_float(x) for x in ("5.416-002", "-4.61+002", ".5-01")) == (0.05416, -461.0, 0.05)
+    assert alphas == (-2.0, 0.0, 2.0) and missing == (None, None, None)
+    # a marker among them: read cell by cell, the marker kept
+    (_, _), (values, missing) = layout.columns("   -2.05.416-002\n    0.0      NDM\n")
+    assert values[0] == 0.05416 and math.isnan(values[1]) and missing == (None, Missing.NDM)

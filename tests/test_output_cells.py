@@ -5,8 +5,11 @@ from __future__ import annotations
 import math
 
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
-from datcomkit.output.cells import FixedLayout, Missing, fixed_cells
+from datcomkit.output.cells import FixedLayout, Missing, _row_cells_by_pattern, fixed_cells, row_cells
+from tests.conftest import needs_corpus
 
 # Three fields ending in columns 7, 16 and 25: carriage control, then 6, 9 and 9 characters.
 LAYOUT = FixedLayout([7, 16, 25])
@@ -80,3 +83,32 @@ def test_a_column_of_exponents_without_e_is_read_in_one_pass():
     # a marker among them: read cell by cell, the marker kept
     (_, _), (values, missing) = layout.columns("   -2.05.416-002\n    0.0      NDM\n")
     assert values[0] == 0.05416 and math.isnan(values[1]) and missing == (None, Missing.NDM)
+
+
+def _same_cells(a, b) -> bool:
+    """Equal cell lists and row flags, NaN equal to NaN and -0.0 told from 0.0."""
+    (cells_a, row_a), (cells_b, row_b) = a, b
+    return row_a == row_b and len(cells_a) == len(cells_b) and all(
+        x[1:] == y[1:] and (x[0] == y[0] or x[0] != x[0] and y[0] != y[0])
+        and math.copysign(1, x[0]) == math.copysign(1, y[0]) for x, y in zip(cells_a, cells_b))
+
+
+@settings(max_examples=400, deadline=None)
+@given(st.text(alphabet="0123456789.+-Ee  NDAIn*\t", max_size=60), st.integers(0, 1))
+def test_a_row_of_plain_numbers_reads_as_the_cell_pattern_reads_it(line, start):
+    assert _same_cells(row_cells(line, start), _row_cells_by_pattern(line, start))
+
+
+@needs_corpus
+def test_every_corpus_row_of_plain_numbers_reads_as_the_cell_pattern_reads_it():
+    from tests.test_output_reader import OUTPUTS
+
+    from datcomkit.output.cells import _NUMBER_CHARACTERS
+
+    rows = 0
+    for path in OUTPUTS:
+        for number, line in enumerate(path.read_bytes().decode("latin-1").replace("\r\n", "\n").split("\n"), 1):
+            if _NUMBER_CHARACTERS.fullmatch(line, 1):  # the lines row_cells reads without the pattern
+                rows += 1
+                assert _same_cells(row_cells(line, 1), _row_cells_by_pattern(line, 1)), f"{path.name}:{number}"
+    assert rows > 30000

@@ -70,6 +70,45 @@ def row_cells(line: str, start: int = 1) -> tuple[list[Cell], bool]:
     A data row of a DATCOM table has only numbers and markers after its carriage
     control; any other character makes it a text line.
     """
+    rest = line[start:]
+    if _NUMBER_CHARACTERS.fullmatch(rest):  # digits, points, signs, exponents and blanks only
+        cells = _plain_row(line, rest, start)
+        if cells is not None:
+            return cells, True
+    return _row_cells_by_pattern(line, start)
+
+
+_NUMBER_CHARACTERS = re.compile(r"[0-9.+\-Ee ]*")
+
+
+def _plain_row(line: str, rest: str, start: int) -> list[Cell] | None:
+    """The cells of a row of blank-separated numbers float() reads (the common row), else None.
+
+    Each such word is one cell of :data:`_SPACED_CELL` (its characters allow no
+    other reading), so this gives what :func:`_row_cells_by_pattern` gives, a few
+    times faster: the words are found by ``str.split``, their columns by ``str.find``.
+    """
+    words = rest.split()
+    try:
+        values = list(map(float, words))
+    except ValueError:  # abutting cells (0.00E+00-2.40E-02), an E-less exponent: by the pattern
+        return None
+    cells: list[Cell] = []
+    append = cells.append
+    position = start
+    for word, value in zip(words, values):
+        begin = line.find(word, position)
+        position = begin + len(word)
+        centre = (begin + position + 1) / 2
+        if -FILL < value < FILL:
+            append((value, None, centre))
+        else:  # 1E999 is an infinity; 3.40E+38 the fill value
+            append((*_special(value), centre))
+    return cells
+
+
+def _row_cells_by_pattern(line: str, start: int) -> tuple[list[Cell], bool]:
+    """:func:`row_cells` for any line: every cell of :data:`_SPACED_CELL`, one regex pass."""
     cells: list[Cell] = []
     append = cells.append
     position = start  # 0-based index where the next blank run starts

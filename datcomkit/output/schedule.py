@@ -30,7 +30,6 @@ _ASSIGNMENT = re.compile(r"(?<![A-Z0-9.])([A-Z][A-Z0-9]*)[ ]*(?:\([ ]*\d+[ ]*\))
 _PLAIN_TARGET = re.compile(r"([A-Z][A-Z0-9]*)[ ]*(?:\([ ]*(\d+)[ ]*\))?[ ]*=(.*)", re.S)
 # One value between commas: the card grammar's REPEAT and NUMBER terminals, E exponents only.
 _PLAIN_VALUE = re.compile(r"(?:([0-9]+)\*[ ]*)?([+-]?(?:[0-9]+\.?[0-9]*|\.[0-9]+)(?:E[+-]?[0-9]+)?)")
-_SIZE = 20  # elements of ALSCHD, and the most angles NALPHA may ask for
 
 
 @lru_cache(maxsize=None)
@@ -41,6 +40,15 @@ def schedule_names() -> dict[str, str]:
     wanted = {"NALPHA", "ALSCHD"}
     return {name: spec.synonym_of or name for name, spec in FLTCON.specs().items()
             if name in wanted or spec.synonym_of in wanted}
+
+
+@lru_cache(maxsize=None)
+def _sizes() -> tuple[int, int]:
+    """(elements of ALSCHD, the most angles NALPHA may ask for), from the card reader's $FLTCON."""
+    from ..card.namelists import FLTCON
+
+    specs = FLTCON.specs()
+    return specs["ALSCHD"].size, specs["NALPHA"].limit
 
 
 def schedule_group(group: str) -> str:
@@ -74,6 +82,7 @@ def _plain_schedule(groups: str) -> Schedule | None:
     alschd: list[float | None] = []
     nalpha: int | None = None
     names = schedule_names()
+    size, most = _sizes()
     for group in groups.rstrip("\n").split("\n $FLTCON "):
         body = group.removeprefix(" $FLTCON ").removesuffix("$")
         if re.search(r"\n(?! )", body):  # a line starting in column 1 (or a blank line)
@@ -92,13 +101,13 @@ def _plain_schedule(groups: str) -> Schedule | None:
                 if target.group(2) is not None or len(values) != 1:
                     return None
                 whole = int(values[0] + 0.5) if values[0] >= 0 else -int(-values[0] + 0.5)
-                if not 0 <= whole <= _SIZE:
+                if not 0 <= whole <= most:
                     return None
                 nalpha = whole
             else:
                 first = int(target.group(2)) if target.group(2) is not None else 1
                 last = first + len(values) - 1
-                if not 1 <= first <= _SIZE or last > _SIZE:
+                if not 1 <= first <= size or last > size:
                     return None
                 alschd.extend([None] * (last - len(alschd)))
                 alschd[first - 1:last] = values

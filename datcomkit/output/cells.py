@@ -64,6 +64,18 @@ def split_cells(line: str, start: int = 0) -> list[Cell]:
     return row_cells(line, start)[0]
 
 
+_CELL_STARTS = frozenset("-+.0123456789NnI*")  # the characters a cell of _SPACED_CELL starts with
+
+
+def may_be_row(line: str, start: int = 1) -> bool:
+    """False when ``line`` cannot be a row of cells from index ``start``: its first character is no cell's.
+
+    A cheap test before :func:`row_cells` on lines that are mostly text.
+    """
+    content = line[start:].lstrip(" ")
+    return not content or content[0] in _CELL_STARTS
+
+
 def row_cells(line: str, start: int = 1) -> tuple[list[Cell], bool]:
     """The cells of ``line`` from index ``start``, and whether the line holds nothing but cells.
 

@@ -23,8 +23,8 @@ from ..errors import DatcomError, Diagnostic, Severity
 from ..resources import lalr_parser
 from ..units import PRINTED_UNITS
 from .lexer import LandmarkLexer
-from .cells import (FILL, NAN, FixedLayout, Missing, assign, boundaries, fixed_cells,
-                    header_centres, row_cells, split_cells, to_float)
+from .cells import (NAN, FixedLayout, Missing, assign, boundaries, fixed_cells, header_centres,
+                    may_be_row, row_cells, split_cells, to_float)
 from .model import Column, DatcomOutput, FlightCondition, Matrix, OutputCase, Page, Table
 from .schedule import FLTCON_GROUP, fltcon_schedule, schedule_group
 
@@ -566,15 +566,11 @@ class OutputBuilder:
                     break
                 used += 1
                 continue
-            numbers = _plain_numbers(line.text[1:])
-            if numbers is not None:
-                row_values, row_missing = tuple(numbers), (None,) * len(numbers)
-            else:
-                cells, is_row = row_cells(line.text)
-                if not cells or not is_row:
-                    break
-                row_values = tuple(cell[0] for cell in cells)
-                row_missing = tuple(cell[1] for cell in cells)
+            cells, is_row = row_cells(line.text)
+            if not cells or not is_row:
+                break
+            row_values = tuple(cell[0] for cell in cells)
+            row_missing = tuple(cell[1] for cell in cells)
             blank = len(deltas) + 1 - len(row_values)
             if blank < 0:
                 raise self.error(f"a row of the {kind} matrix has {len(row_values) - 1} values for "
@@ -806,7 +802,7 @@ def _auxiliary(lines: list[Line]) -> tuple[dict[str, float], list[Table]]:
                 continue
         elif body and not _ROW_START.match(body) and "=" not in body:
             row_index = next((j for j in range(i + 1, min(i + 3, len(lines))) if texts[j][1:].strip()), None)
-            names = _words(text) if row_index is not None and _may_be_row(texts[row_index]) else []
+            names = _words(text) if row_index is not None and may_be_row(texts[row_index]) else []
             if len(names) >= 2:
                 cells, is_row = row_cells(texts[row_index])
                 if is_row and cells and len(cells) <= len(names):
@@ -822,13 +818,6 @@ def _auxiliary(lines: list[Line]) -> tuple[dict[str, float], list[Table]]:
 
 
 _ROW_START = re.compile(r"[-+.\d]")
-_CELL_STARTS = frozenset("-+.0123456789NnI*")  # the characters a cell of cells.row_cells starts with
-
-
-def _may_be_row(text: str) -> bool:
-    """False when the printed line ``text`` cannot be a row of cells: its first character is no cell's."""
-    content = text[1:].lstrip(" ")
-    return not content or content[0] in _CELL_STARTS
 _FAIRING = re.compile(r"\*\*\* (.+) DATA FAIRING \*\*\*")
 
 
@@ -841,7 +830,7 @@ def _alpha_table(lines: list[Line], index: str = "ALPHA", kind: str = "auxiliary
     first = _words(lines[0].text)
     second_line = lines[1].text
     start = 1
-    if second_line[1:].strip() and not (_may_be_row(second_line) and row_cells(second_line)[1]):
+    if second_line[1:].strip() and not (may_be_row(second_line) and row_cells(second_line)[1]):
         for word, centre in _words(second_line):
             j = min(range(len(first)), key=lambda k: abs(first[k][1] - centre))
             first[j] = (first[j][0] + word, first[j][1])
@@ -875,18 +864,6 @@ def _alpha_table(lines: list[Line], index: str = "ALPHA", kind: str = "auxiliary
                                 missing=missing)
     index_column = columns.pop(index)
     return Table(kind=kind, index=index_column, columns=columns, line=lines[0].number), used
-
-
-def _plain_numbers(text: str) -> list[float] | None:
-    """The numbers of a row of blank-separated finite numbers (the common case), else None."""
-    try:
-        numbers = list(map(float, text.split()))
-    except ValueError:
-        return None
-    total = sum(numbers)
-    if not numbers or total - total != 0.0 or max(map(abs, numbers)) >= FILL:  # NaN, Inf, the fill value
-        return None
-    return numbers
 
 
 def _last_unit(lines: list[Line]) -> str | None:

@@ -17,6 +17,11 @@ def read_real(text: str) -> float:
     return float(text.replace("D", "E").replace("d", "e"))
 
 
+def nearest_whole(value: float) -> int:
+    """A REAL count or code as DATCOM takes it: rounded to the nearest whole number, halves away from zero."""
+    return int(value + 0.5) if value >= 0 else -int(-value + 0.5)
+
+
 def has_decimal_point(text: str) -> bool:
     """True when a constant is written as DATCOM requires (``20770`` is flagged, ``20770.`` is not)."""
     mantissa = text.upper().replace("D", "E").split("E", 1)[0]

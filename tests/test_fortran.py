@@ -6,7 +6,7 @@ import pytest
 from hypothesis import given
 from hypothesis import strategies as st
 
-from datcomkit.fortran import format_integer, format_logical, format_real, has_decimal_point, read_real
+from datcomkit.fortran import format_integer, format_logical, format_real, has_decimal_point, nearest_whole, read_real
 
 
 @pytest.mark.parametrize(("text", "value"), [
@@ -48,3 +48,8 @@ def test_format_real_rejects_non_finite():
 def test_integers_and_logicals():
     assert format_integer(3) == "3.0"
     assert format_logical(True) == ".TRUE." and format_logical(False) == ".FALSE."
+
+
+@pytest.mark.parametrize(("value", "whole"), [(2.4, 2), (2.5, 3), (13.0, 13), (-2.5, -3), (-0.4, 0)])
+def test_nearest_whole_rounds_halves_away_from_zero(value, whole):
+    assert nearest_whole(value) == whole

@@ -21,7 +21,7 @@ from lark import Token, Tree
 from pydantic import ValidationError
 
 from ..errors import CardError, Diagnostic, Severity
-from ..fortran import has_decimal_point, read_real
+from ..fortran import has_decimal_point, nearest_whole, read_real
 from ..units import AngleUnit, LengthUnit
 from .checks import check_cases
 from .fields import Kind, VarSpec
@@ -352,7 +352,7 @@ class CardBuilder:
                 self._report(Severity.NOTE, f"{spec.name}={text} has no decimal point: DATCOM reads it, "
                              "its input checker flags it (syntax error F)", token.line, token.column)
             if spec.kind is Kind.INTEGER:
-                whole = int(value + 0.5) if value >= 0 else -int(-value + 0.5)
+                whole = nearest_whole(value)
                 if whole != value:
                     self._report(Severity.WARNING, f"{spec.name}={text} is not a whole number: DATCOM "
                                  f"rounds it to {whole}", token.line, token.column)

@@ -26,7 +26,7 @@ from .lexer import LandmarkLexer
 from .cells import (NAN, FixedLayout, Missing, assign, boundaries, fixed_cells, header_centres,
                     may_be_row, row_cells, split_cells, to_float)
 from .model import Column, DatcomOutput, FlightCondition, Matrix, OutputCase, Page, Table
-from .schedule import FLTCON_GROUP, fltcon_schedule, schedule_group
+from .schedule import FLTCON_GROUP, Schedule, fltcon_schedule, schedule_group
 
 
 class OutputError(DatcomError):
@@ -136,7 +136,7 @@ class OutputBuilder:
         self.condition_layouts: dict[tuple[str, str, str], tuple[list[float], list[str]]] = {}
         self.decoded_blocks: dict[tuple[str, tuple[str, ...], str], tuple[Column, dict[str, Column]]] = {}
         self.conditions: dict[tuple[tuple[str, str, str], str], FlightCondition] = {}
-        self.fltcon_schedules: dict[str, tuple[tuple[float, ...] | None, int | None]] = {}
+        self.fltcon_schedules: dict[str, Schedule] = {}
         self.named_values: dict[str, list[tuple[str, float]]] = {}  # a line's NAME = value items
         self.header_bounds: dict[tuple[str, tuple[str, ...]], list[float]] = {}
         self.auxiliary_pages: dict[tuple[str, tuple[int, ...]], tuple[int, dict[str, float], list[Table]]] = {}

@@ -18,7 +18,7 @@ import re
 from functools import lru_cache
 
 from ..errors import DatcomError
-from ..fortran import read_real
+from ..fortran import nearest_whole, read_real
 
 Schedule = tuple[tuple[float | None, ...] | None, int | None]  # (ALSCHD, NALPHA); None where not given
 
@@ -100,7 +100,7 @@ def _plain_schedule(groups: str) -> Schedule | None:
             if names[target.group(1)] == "NALPHA":
                 if target.group(2) is not None or len(values) != 1:
                     return None
-                whole = int(values[0] + 0.5) if values[0] >= 0 else -int(-values[0] + 0.5)
+                whole = nearest_whole(values[0])
                 if not 0 <= whole <= most:
                     return None
                 nalpha = whole

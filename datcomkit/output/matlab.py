@@ -109,7 +109,8 @@ import numpy as np
 from ..card.model import Card, EffectiveCase
 from ..card.model import Case as CardCase
 from ..errors import CardError
-from .model import DatcomOutput, FlightCondition, Matrix, OutputCase, Page
+from .model import AUXILIARY_TITLE, DatcomOutput, FlightCondition, Matrix, OutputCase, Page
+from .reader import PLANFORM_NAMES
 
 __all__ = ["datcomimport", "datcomimport_file"]
 
@@ -157,9 +158,8 @@ BODY_FIELDS = {"wetarea_b": "WETTED AREA", "xcg_b": "XCG", "zcg_b": "ZCG", "base
 PLANFORM_SURFACES = {"w": "WING", "ht": "HORIZONTAL TAIL", "vt": "VERTICAL TAIL", "vf": "VENTRAL FIN"}
 PLANFORM_PARTS = {"tt": "TOTAL THEORITICAL", "ti": "THEORITICAL INBOARD", "te": "TOTAL EXPOSED",
                   "ei": "EXPOSED INBOARD", "o": "OUTBOARD"}  # "THEORITICAL": DATCOM's spelling
-PLANFORM_PROPERTIES = {"area": "AREA", "taperratio": "TAPER RATIO", "aspectratio": "ASPECT RATIO",
-                       "qcsweep": "QUARTER CHORD SWEEP", "mac": "MAC", "qcmac": "X(MAC)", "ymac": "Y(MAC)",
-                       "cd0": "ZERO LIFT DRAG", "friccoeff": "FRICTION COEFFICIENT"}
+PLANFORM_PROPERTIES = dict(zip(("area", "taperratio", "aspectratio", "qcsweep", "mac", "qcmac", "ymac", "cd0",
+                                "friccoeff"), PLANFORM_NAMES, strict=True))  # in the reader's (DATCOM's) order
 INTERFERENCE_FIELDS = {"cla_b_w": "CLA-B(W)", "cla_w_b": "CLA-W(B)", "k_b_w": "K-B(W)", "k_w_b": "K-W(B)",
                        "xacc_b_w": "XAC/C-B(W)", "cla_b_ht": "CLA-B(H)", "cla_ht_b": "CLA-H(B)",
                        "k_b_ht": "K-B(H)", "k_ht_b": "K-H(B)", "xacc_b_ht": "XAC/C-B(H)"}
@@ -357,7 +357,7 @@ def _case_dict(case: OutputCase, card: CardCase | None, eff: EffectiveCase) -> d
         save = False
         trim = "trim" in kinds
         damp = "dynamic" in kinds
-        part = any(p.title.startswith("CONFIGURATION AUXILIARY AND PARTIAL OUTPUT") for p in case.pages)
+        part = bool(case.pages_titled(AUXILIARY_TITLE))
     highsym = "SYMFLP" in eff or (card is None and "symmetric" in kinds)
     highasy = "ASYFLP" in eff or (card is None and bool(kinds & {"roll", "yawing", "rolling", "spoiler"}))
     stype = _given(eff, "ASYFLP", "STYPE") if highasy else None
@@ -430,8 +430,9 @@ def _case_dict(case: OutputCase, card: CardCase | None, eff: EffectiveCase) -> d
     if damp:
         out.update(_alpha_tables(case, "dynamic", DYNAMIC_FIELDS, grid, alpha, configurations, shape4))
     out.update(_trim_tables(case, grid, alpha))
-    if any(page.title.startswith("CONFIGURATION AUXILIARY AND PARTIAL OUTPUT") for page in case.pages):
-        out.update(_auxiliary_fields(case, grid, alpha, runs=2 if out["hypers"] else 1))
+    auxiliary_pages = case.pages_titled(AUXILIARY_TITLE)
+    if auxiliary_pages:
+        out.update(_auxiliary_fields(auxiliary_pages, grid, alpha, runs=2 if out["hypers"] else 1))
     out.update(_hypersonic_tables(case, mach, alpha))
     out.update(_transverse_jet(case))
     if highsym:
@@ -514,8 +515,8 @@ def _config(eff: EffectiveCase, card: CardCase | None, case: OutputCase, kinds: 
 # ---- filling the arrays -------------------------------------------------------------
 
 
-def _auxiliary_fields(case: OutputCase, grid: _Grid, alpha: np.ndarray, runs: int) -> dict[str, np.ndarray]:
-    """The PART fields from the case's AUXILIARY AND PARTIAL OUTPUT pages, NaN where not printed.
+def _auxiliary_fields(pages: list[Page], grid: _Grid, alpha: np.ndarray, runs: int) -> dict[str, np.ndarray]:
+    """The PART fields from a case's AUXILIARY AND PARTIAL OUTPUT ``pages``, NaN where not printed.
 
     ``RUN_FIELDS`` are ``[nmach, nalt, runs]``: the k-th page of a flight condition that
     prints a name fills run k (a HYPERS case prints them twice); ``CONDITION_FIELDS``
@@ -530,32 +531,36 @@ def _auxiliary_fields(case: OutputCase, grid: _Grid, alpha: np.ndarray, runs: in
         out[mach_field] = np.full((rows, nmach, nalt), math.nan)
         out[value_field] = np.full((rows, nmach, nalt), math.nan)
     printed: dict[tuple[str, int, int], int] = {}  # pages of a flight condition that printed a field
-    for page in case.pages_titled("CONFIGURATION AUXILIARY AND PARTIAL OUTPUT"):
+
+    def first_time(field: str, i: int, j: int) -> int:
+        """How many pages of condition (i, j) printed ``field`` before this one."""
+        seen = printed.get((field, i, j), 0)
+        printed[(field, i, j)] = seen + 1
+        return seen
+
+    for page in pages:
         cell = grid.locate(page.condition) if not page.in_ground_effect else None
         if cell is None:
             continue
         i, j = cell
-        for fields, runs_of in ((RUN_FIELDS, runs), (CONDITION_FIELDS, 1)):
-            for field, name in fields.items():
-                if name not in page.values:
-                    continue
-                run = printed.get((field, i, j), 0)
-                printed[(field, i, j)] = run + 1
-                if run < runs_of:
-                    out[field][(i, j, run) if fields is RUN_FIELDS else (i, j)] = page.values[name]
+        for field, name in RUN_FIELDS.items():
+            if name in page.values and (run := first_time(field, i, j)) < runs:
+                out[field][i, j, run] = page.values[name]
+        for field, name in CONDITION_FIELDS.items():
+            if name in page.values and first_time(field, i, j) == 0:
+                out[field][i, j] = page.values[name]
         for table in page.tables:
             if table.kind == "auxiliary":
                 rows = _match(table.index.values, alpha, ALPHA_TOL)
                 for field, name in AUXILIARY_ALPHA_FIELDS.items():
-                    if name in table.columns and (field, i, j) not in printed:
-                        printed[(field, i, j)] = 1
+                    if name in table.columns and first_time(field, i, j) == 0:
                         _put(out[field], rows, table.columns[name].values, lambda k: (k, i, j))
             elif table.kind == "fairing":
                 for mach_field, value_field, name, n in FAIRING_TABLES:
-                    if name in table.columns and (value_field, i, j) not in printed:
-                        printed[(value_field, i, j)] = 1
-                        out[mach_field][: len(table.index), i, j] = table.index.values[:n]
-                        out[value_field][: len(table.index), i, j] = table.columns[name].values[:n]
+                    if name in table.columns and first_time(value_field, i, j) == 0:
+                        k = min(len(table.index), n)
+                        out[mach_field][:k, i, j] = table.index.values[:k]
+                        out[value_field][:k, i, j] = table.columns[name].values[:k]
     return out
 
 

@@ -25,6 +25,7 @@ if TYPE_CHECKING:
     import numpy as np
 
 Provenance = Literal["printed", "first row"]
+AUXILIARY_TITLE = "CONFIGURATION AUXILIARY AND PARTIAL OUTPUT"  # the title of the PART card's pages
 
 
 class Data(Frozen):

@@ -25,7 +25,7 @@ from ..units import PRINTED_UNITS
 from .lexer import LandmarkLexer
 from .cells import (NAN, FixedLayout, Missing, assign, boundaries, fixed_cells, header_centres,
                     may_be_row, row_cells, split_cells, to_float)
-from .model import Column, DatcomOutput, FlightCondition, Matrix, OutputCase, Page, Table
+from .model import AUXILIARY_TITLE, Column, DatcomOutput, FlightCondition, Matrix, OutputCase, Page, Table
 from .schedule import FLTCON_GROUP, Schedule, fltcon_schedule, schedule_group
 
 
@@ -324,7 +324,7 @@ class OutputBuilder:
                  if "NOTE" in line.text or _FOOTNOTE.match(line.text)]
         title = heading[0] if heading else ""
         auxiliary_values: dict[str, float] = {}
-        if title == "CONFIGURATION AUXILIARY AND PARTIAL OUTPUT":
+        if title == AUXILIARY_TITLE:
             auxiliary_values, aux_tables = self._auxiliary(text_lines, page_text)
             tables += aux_tables
         if title == "SPECIAL CONTROL METHODS":

@@ -303,9 +303,9 @@ class _Forgetful(dict):
 
 def read_without_caches(text: str, source: str):
     """``reads_out(text, source)`` with every per-file cache of the reader forgetting what it is given."""
-    from datcomkit.output.reader import OutputBuilder, parse_output_text
+    from datcomkit.output.reader import OutputBuilder, normalized, parse_output_text
 
-    text = text.replace("\r\n", "\n") + ("" if text.endswith("\n") else "\n")
+    text = normalized(text)
     builder = OutputBuilder(text, source)
     for name in OutputBuilder.CACHES:
         assert isinstance(getattr(builder, name), dict)

@@ -9,7 +9,7 @@ from pathlib import Path
 
 from .cells import Missing
 from .model import Column, DatcomOutput, FlightCondition, Matrix, OutputCase, Page, Table
-from .reader import OutputBuilder, OutputError, parse_output_text
+from .reader import OutputBuilder, OutputError, normalized, parse_output_text
 
 __all__ = ["Column", "DatcomOutput", "FlightCondition", "Matrix", "Missing", "OutputCase",
            "OutputError", "Page", "Table", "read_out", "reads_out"]
@@ -17,9 +17,7 @@ __all__ = ["Column", "DatcomOutput", "FlightCondition", "Matrix", "Missing", "Ou
 
 def reads_out(text: str, source: str | None = None) -> DatcomOutput:
     """Read the text of a DATCOM printed output; ``source`` names it in errors and diagnostics."""
-    text = text.replace("\r\n", "\n")
-    if not text.endswith("\n"):
-        text += "\n"
+    text = normalized(text)
     try:
         with _collector_paused():
             return OutputBuilder(text, source).build(parse_output_text(text))

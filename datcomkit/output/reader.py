@@ -92,6 +92,12 @@ _LEGEND = re.compile(r"^(?:0 (?:[A-F] - |ERROR CODES - )|1 +CONERR - INPUT ERROR
 _ERROR_WORDS = ("NOT RUN", "ABORTED", "TERMINATING", "ILLEGAL", "NAMELIST INPUT ERROR")
 
 
+def normalized(text: str) -> str:
+    """The text as the reader parses it: LF line ends, and a newline ending the last line."""
+    text = text.replace("\r\n", "\n")
+    return text if text.endswith("\n") else text + "\n"
+
+
 def parse_output_text(text: str):
     """The lark tree of an output text; :class:`OutputError` when the file's structure is broken."""
     try:

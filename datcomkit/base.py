@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from typing import Any, Self
+
 from pydantic import BaseModel, ConfigDict
 
 
@@ -14,3 +16,23 @@ class Frozen(BaseModel):
     """
 
     model_config = ConfigDict(frozen=True, extra="forbid", validate_default=True, defer_build=True)
+
+    @classmethod
+    def trusted(cls, **fields: Any) -> Self:
+        """An instance holding ``fields`` as given, not validated: for a reader's innermost loop.
+
+        The caller gives every field, in the model's order, already of the type
+        validation would leave (tuples, floats, enum members, models).  Validating a
+        table column cost as much as reading its cells; the output reader's tests
+        validate every output it reads again and compare the two, type by type.
+        """
+        instance = object.__new__(cls)
+        object.__setattr__(instance, "__dict__", fields)
+        object.__setattr__(instance, "__pydantic_fields_set__", set(fields))
+        object.__setattr__(instance, "__pydantic_extra__", None)
+        object.__setattr__(instance, "__pydantic_private__", None)
+        return instance
+
+    def trusted_copy(self, **changes: Any) -> Self:
+        """A copy with ``changes`` (of the fields' validated types), not validated: see :meth:`trusted`."""
+        return self.trusted(**(self.__dict__ | changes))

@@ -37,3 +37,35 @@ def corpus_cards() -> list[Path]:
 
 def corpus_id(path: Path) -> str:
     return str(path.relative_to(CORPUS))
+
+
+def assert_as_validated(model) -> None:
+    """``model`` is, type by type and value by value, what pydantic's validation makes of its fields.
+
+    The output reader builds its table columns without validation (``Frozen.trusted``);
+    this re-validates a whole output from its own dump and compares the two trees.
+    """
+    _assert_same(model, type(model).model_validate(model.model_dump()), type(model).__name__)
+
+
+def _assert_same(built, validated, where: str) -> None:
+    from pydantic import BaseModel
+
+    assert type(built) is type(validated), \
+        f"{where}: a {type(built).__name__} where validation makes a {type(validated).__name__}"
+    if isinstance(built, BaseModel):
+        assert list(built.__dict__) == list(validated.__dict__), f"{where}: fields {list(built.__dict__)}"
+        for name, value in built.__dict__.items():
+            _assert_same(value, validated.__dict__[name], f"{where}.{name}")
+    elif isinstance(built, (tuple, list)):
+        assert len(built) == len(validated), f"{where}: {len(built)} items, validated {len(validated)}"
+        for i, (a, b) in enumerate(zip(built, validated)):
+            _assert_same(a, b, f"{where}[{i}]")
+    elif isinstance(built, dict):
+        assert list(built) == list(validated), f"{where}: keys {list(built)}"
+        for key, value in built.items():
+            _assert_same(value, validated[key], f"{where}[{key!r}]")
+    elif isinstance(built, float):
+        assert built == validated or (built != built and validated != validated), f"{where}: {built} {validated}"
+    else:
+        assert built == validated, f"{where}: {built!r}, validated {validated!r}"

@@ -99,6 +99,19 @@ def test_a_row_of_plain_numbers_reads_as_the_cell_pattern_reads_it(line, start):
     assert _same_cells(row_cells(line, start), _row_cells_by_pattern(line, start))
 
 
+# Words in the number styles of the corpus, E-less exponents (5.416-002) among them, and near misses
+# (two or four exponent digits, a point after them), blank-separated or abutting.
+_NUMBER_WORD = st.from_regex(r"[-+]?(?:\d{1,3}\.?\d{0,4}|\.\d{1,4})(?:[-+]\d{2,4}\.?|[Ee][-+]?\d{1,3})?",
+                             fullmatch=True)
+
+
+@settings(max_examples=400, deadline=None)
+@given(st.lists(st.tuples(st.sampled_from(["", " ", "  ", "     "]), _NUMBER_WORD), max_size=8), st.integers(0, 1))
+def test_a_row_of_numbers_with_e_less_exponents_reads_as_the_cell_pattern_reads_it(words, start):
+    line = " " + "".join(blanks + word for blanks, word in words)
+    assert _same_cells(row_cells(line, start), _row_cells_by_pattern(line, start))
+
+
 @needs_corpus
 def test_every_corpus_row_of_plain_numbers_reads_as_the_cell_pattern_reads_it():
     from tests.test_output_reader import OUTPUTS

@@ -10,7 +10,7 @@ import pytest
 from datcomkit import read_card
 from datcomkit.errors import Severity
 from datcomkit.output import Missing, OutputError, read_out, reads_out
-from tests.conftest import CORPUS, SAMPLES, needs_corpus
+from tests.conftest import CORPUS, SAMPLES, assert_as_validated, needs_corpus
 
 
 def corpus_outputs():
@@ -41,6 +41,7 @@ def index_counts() -> dict[str, dict[str, int]]:
 def test_every_corpus_output_reads(path):
     output = read_out(path)
     assert output.cases
+    assert_as_validated(output)  # the columns the reader builds unvalidated are what validation makes
     for case in output.cases:
         for page in case.pages:
             for table in page.tables:
@@ -311,6 +312,28 @@ def read_without_caches(text: str, source: str):
         assert isinstance(getattr(builder, name), dict)
         setattr(builder, name, _Forgetful())
     return builder.build(parse_output_text(text))
+
+
+@pytest.mark.parametrize("name", ["freya.out", "ux6.out"])
+def test_the_samples_read_to_models_as_validation_makes_them(name):
+    assert_as_validated(read_out(SAMPLES / name))
+
+
+@pytest.mark.parametrize(("fields", "wrong"), [
+    ({"values": [0.1, 0.2]}, "a list where validation makes a tuple"),
+    ({"values": (1, 0.2)}, "values[0]: a int where validation makes a float"),
+    ({"missing": (None, "blank")}, "missing[1]: a str where validation makes a Missing"),
+])
+@pytest.mark.filterwarnings("ignore:Pydantic serializer warnings")  # the dump of a wrong type warns too
+def test_a_model_built_unvalidated_with_a_wrong_type_is_caught(fields, wrong):
+    from datcomkit.output import Column, Table
+
+    column = Column.trusted(**({"name": "CL", "unit": "-", "values": (0.1, math.nan),
+                                "missing": (None, Missing.BLANK), "first_row_only": False,
+                                "provenance": "printed"} | fields))
+    index = Column(name="ALPHA", unit="deg", values=(0.0, 2.0), missing=(None, None))
+    with pytest.raises(AssertionError, match=re.escape(wrong)):
+        assert_as_validated(Table(kind="static", index=index, columns={"CL": column}, line=1))
 
 
 @pytest.mark.parametrize("path", [SAMPLES / "freya.out", SAMPLES / "ux6.out",

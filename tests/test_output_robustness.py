@@ -10,7 +10,7 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from datcomkit.output import OutputError, reads_out
-from tests.conftest import SAMPLES
+from tests.conftest import SAMPLES, assert_as_validated
 from tests.damage import damage
 
 LINES = (SAMPLES / "freya.out").read_text().split("\n")
@@ -31,6 +31,7 @@ def test_damaged_output_reads_or_raises_output_error(text):
         assert error.line is not None and error.line >= 1 and str(error).startswith("damaged.out:")
     else:
         assert output.cases  # whatever was read is whole cases of typed tables
+        assert_as_validated(output)  # of the types validation makes, though built unvalidated
     assert time.perf_counter() - start < 5  # generous: a normal read of this file takes ~10 ms
 
 

@@ -99,12 +99,16 @@ def _plain_row(line: str, rest: str, start: int) -> list[Cell] | None:
     Each such word is one cell of :data:`_SPACED_CELL` (its characters allow no
     other reading), so this gives what :func:`_row_cells_by_pattern` gives, a few
     times faster: the words are found by ``str.split``, their columns by ``str.find``.
+    A word ending in an E-less exponent (``5.416-002``) is read with the E put in.
     """
     words = rest.split()
     try:
         values = list(map(float, words))
-    except ValueError:  # abutting cells (0.00E+00-2.40E-02), an E-less exponent: by the pattern
-        return None
+    except ValueError:
+        try:  # one build prints every number with an exponent but no E (-1.287-002): insert it
+            values = list(map(float, _WORD_EXPONENT.sub("E", rest).split()))
+        except ValueError:  # abutting cells (0.00E+00-2.40E-02): by the pattern
+            return None
     cells: list[Cell] = []
     append = cells.append
     position = start
@@ -117,6 +121,11 @@ def _plain_row(line: str, rest: str, start: int) -> list[Cell] | None:
         else:  # 1E999 is an infinity; 3.40E+38 the fill value
             append((*_special(value), centre))
     return cells
+
+
+# Where a word ends in an exponent without E: its sign and three digits, after a digit or point,
+# then a blank or the end (what _SPACED_CELL reads as such an exponent when the word is one cell).
+_WORD_EXPONENT = re.compile(r"(?<=[\d.])(?=[-+]\d{3}(?: |$))")
 
 
 def _row_cells_by_pattern(line: str, start: int) -> tuple[list[Cell], bool]:

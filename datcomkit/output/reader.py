@@ -13,6 +13,7 @@ output (empty, truncated, cut inside a table, garbage) raises
 from __future__ import annotations
 
 import re
+from functools import cached_property
 from itertools import repeat
 from typing import NamedTuple
 
@@ -135,10 +136,6 @@ class OutputBuilder:
         self.deriv = "DEG"
         self.dim = "FT"
         self.schedule: tuple[float | None, ...] = ()  # the ALSCHD DATCOM runs, as last echoed
-        end = len(text)
-        while end and text[end - 1].isspace():  # the blank tail, without copying the text
-            end -= 1
-        self.last_content_line = text.count("\n", 0, end) + 1
         self.condition_layouts: dict[tuple[str, str, str], tuple[list[float], list[str]]] = {}
         self.decoded_blocks: dict[tuple[str, tuple[str, ...], str], tuple[Column, dict[str, Column]]] = {}
         self.conditions: dict[tuple[tuple[str, str, str], str], FlightCondition] = {}
@@ -146,6 +143,15 @@ class OutputBuilder:
         self.named_values: dict[str, list[tuple[str, float]]] = {}  # a line's NAME = value items
         self.header_bounds: dict[tuple[str, tuple[str, ...]], list[float]] = {}
         self.auxiliary_pages: dict[tuple[str, tuple[int, ...]], tuple[int, dict[str, float], list[Table]]] = {}
+
+    @cached_property
+    def last_content_line(self) -> int:
+        """The number of the file's last line that is not blank (asked only of a table shorter than its schedule)."""
+        text = self.text
+        end = len(text)
+        while end and text[end - 1].isspace():  # the blank tail, without copying the text
+            end -= 1
+        return text.count("\n", 0, end) + 1
 
     def error(self, message: str, line: Line | int) -> OutputError:
         number = line.number if isinstance(line, Line) else line
@@ -359,9 +365,9 @@ class OutputBuilder:
         slopes = _section_slopes(valued) if "LIFT-CURVE-SLOPE" in page_text else None
         if slopes is not None:
             tables.append(slopes)
-        return Page(title=title, configuration=configuration, heading=tuple(heading[1:]),
-                    condition=condition, deriv=deriv, tables=tuple(tables), matrices=tuple(matrices),
-                    values=values, notes=tuple(notes), line=banner.line)
+        return Page.trusted(title=title, configuration=configuration, heading=tuple(heading[1:]),
+                            condition=condition, deriv=deriv, tables=tuple(tables), matrices=tuple(matrices),
+                            values=values, notes=tuple(notes), line=banner.line)
 
     def _auxiliary(self, lines: list[Line], text: str) -> tuple[dict[str, float], list[Table]]:
         """:func:`_auxiliary` of a page's text lines (``text``: them joined), once per different page of a file.
@@ -415,7 +421,7 @@ class OutputBuilder:
             condition = FlightCondition(**values, units=dict(zip(CONDITION_FIELDS, units)), line=values_line.number)
             self.conditions[(key, values_line.text)] = condition
         elif condition.line != values_line.number:
-            condition = condition.model_copy(update={"line": values_line.number})
+            condition = condition.trusted_copy(line=values_line.number)
         return condition, lines[3:]
 
     # ---- tables -------------------------------------------------------------------
@@ -516,10 +522,10 @@ class OutputBuilder:
             values, missing = zip(*cells)
             first_only = (len(rows) > 1 and missing[0] is None
                           and missing.count(Missing.BLANK) == len(missing) - 1)
-            columns[name] = Column(name=name, unit=units.get(name, "-"), values=values, missing=missing,
-                                   first_row_only=first_only)
+            columns[name] = Column.trusted(name=name, unit=units.get(name, "-"), values=values, missing=missing,
+                                           first_row_only=first_only, provenance="printed")
         index = columns.pop(labels[0])
-        return Table(kind=kind, index=index, columns=columns, line=header.number), rest
+        return Table.trusted(kind=kind, index=index, columns=columns, line=header.number), rest
 
     def _fixed_rows(self, kind: str, header: Line, token: Token, names: list[str], units: dict[str, str],
                     layout: FixedLayout) -> tuple[Table | None, list[Line]] | None:
@@ -543,8 +549,8 @@ class OutputBuilder:
             made = {}
             for name, (values, missing) in zip(names, columns):
                 first_only = n > 1 and missing[0] is None and missing.count(Missing.BLANK) == n - 1
-                made[name] = Column(name=name, unit=units.get(name, "-"), values=values, missing=missing,
-                                    first_row_only=first_only)
+                made[name] = Column.trusted(name=name, unit=units.get(name, "-"), values=values,
+                                            missing=missing, first_row_only=first_only, provenance="printed")
             decoded = self.decoded_blocks[key] = (made.pop(names[0]), made)  # Columns are immutable: shared
         index, made = decoded
         first = token.line + text.count("\n", 0, match.start(1))
@@ -553,7 +559,7 @@ class OutputBuilder:
         rest_lines = _text_lines(text[match.end():], first + len(index))
         if _row_after(rest_lines) is not None:  # rows beyond a gap, or a garbled row: decode row by row
             return None
-        return Table(kind=kind, index=index, columns=made, line=header.number), rest_lines
+        return Table.trusted(kind=kind, index=index, columns=made, line=header.number), rest_lines
 
     def _matrix(self, kind: str, name: str, header: Line, body: list[Line],
                 axis: str) -> tuple[Matrix | None, list[Line]]:

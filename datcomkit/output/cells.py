@@ -221,6 +221,9 @@ def _special(value: float) -> tuple[float, Missing]:
     return (NAN, Missing.UNDEFINED)
 
 
+_NONES: dict[int, tuple[None, ...]] = {}  # (None,) * n, made once per length: columns share them
+
+
 class FixedLayout:
     """The fixed fields of one of DATCOM's FORMAT statements, decoded a block of rows at a time."""
 
@@ -254,7 +257,7 @@ class FixedLayout:
             if values is not None:
                 total = sum(values)
                 if total - total == 0.0 and max(map(abs, values)) < FILL:  # all finite, no fill value
-                    columns.append((tuple(values), (None,) * n))
+                    columns.append((tuple(values), _NONES.get(n) or _NONES.setdefault(n, (None,) * n)))
                     continue
             stripped = list(map(str.strip, texts))
             first = stripped[0]

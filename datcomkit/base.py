@@ -7,6 +7,9 @@ from typing import Any, Self
 from pydantic import BaseModel, ConfigDict
 
 
+_EVERY_FIELD: dict[type, set[str]] = {}  # a model's field names, the fields-set of its trusted instances
+
+
 class Frozen(BaseModel):
     """An immutable, strict data model: unknown fields are errors, defaults are validated.
 
@@ -26,9 +29,14 @@ class Frozen(BaseModel):
         table column cost as much as reading its cells; the output reader's tests
         validate every output it reads again and compare the two, type by type.
         """
+        every = _EVERY_FIELD.get(cls)
+        if every is None:
+            every = _EVERY_FIELD[cls] = set(cls.model_fields)
         instance = object.__new__(cls)
         object.__setattr__(instance, "__dict__", fields)
-        object.__setattr__(instance, "__pydantic_fields_set__", set(fields))
+        # Every field was given; the one set per model is shared: pydantic copies it before any
+        # change (model_copy, copy, pickling) and a frozen model never changes its own.
+        object.__setattr__(instance, "__pydantic_fields_set__", every)
         object.__setattr__(instance, "__pydantic_extra__", None)
         object.__setattr__(instance, "__pydantic_private__", None)
         return instance

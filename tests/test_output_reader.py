@@ -336,6 +336,20 @@ def test_a_model_built_unvalidated_with_a_wrong_type_is_caught(fields, wrong):
         assert_as_validated(Table(kind="static", index=index, columns={"CL": column}, line=1))
 
 
+def test_models_built_unvalidated_share_no_change_of_their_fields_set():
+    from datcomkit.output import Column
+
+    fields = {"name": "CL", "unit": "-", "values": (0.1,), "missing": (None,), "first_row_only": False,
+              "provenance": "printed"}
+    one, other = Column.trusted(**fields), Column.trusted(**fields)
+    assert one.model_fields_set == set(Column.model_fields)
+    copied = one.model_copy(update={"unit": "deg"})
+    copied.model_fields_set.add("not a field")  # a copy's own set: the originals' stays as it was
+    assert other.model_fields_set == one.model_fields_set == set(Column.model_fields)
+    with pytest.raises(ValueError):
+        one.unit = "deg"  # frozen: an instance never changes itself
+
+
 @pytest.mark.parametrize("path", [SAMPLES / "freya.out", SAMPLES / "ux6.out",
                                   *(p for p in OUTPUTS if "Citation" in p.name or "own_transport" in p.name)],
                          ids=lambda p: p.name if p.is_relative_to(SAMPLES) else str(p.relative_to(CORPUS)))

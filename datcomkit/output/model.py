@@ -44,6 +44,17 @@ class Column(Data):
     first_row_only: bool = False  # DATCOM printed a value on the first row only
     provenance: Provenance = "printed"
 
+    @classmethod
+    def printed(cls, name: str, unit: str, values: tuple[float, ...], missing: tuple[Missing | None, ...],
+                first_row_only: bool = False) -> Column:
+        """A column as a reader decoded it (values floats, ``missing`` members of Missing or None).
+
+        Built without validation (:meth:`Frozen.trusted`): the reader makes thousands
+        per file, and its tests validate every output again.
+        """
+        return cls.trusted(name=name, unit=unit, values=values, missing=missing, first_row_only=first_row_only,
+                           provenance="printed")
+
     def array(self) -> np.ndarray:
         """The values as a float array (NaN where missing)."""
         import numpy as np

@@ -522,8 +522,7 @@ class OutputBuilder:
             values, missing = zip(*cells)
             first_only = (len(rows) > 1 and missing[0] is None
                           and missing.count(Missing.BLANK) == len(missing) - 1)
-            columns[name] = Column.trusted(name=name, unit=units.get(name, "-"), values=values, missing=missing,
-                                           first_row_only=first_only, provenance="printed")
+            columns[name] = Column.printed(name, units.get(name, "-"), values, missing, first_only)
         index = columns.pop(labels[0])
         return Table.trusted(kind=kind, index=index, columns=columns, line=header.number), rest
 
@@ -549,8 +548,7 @@ class OutputBuilder:
             made = {}
             for name, (values, missing) in zip(names, columns):
                 first_only = n > 1 and missing[0] is None and missing.count(Missing.BLANK) == n - 1
-                made[name] = Column.trusted(name=name, unit=units.get(name, "-"), values=values,
-                                            missing=missing, first_row_only=first_only, provenance="printed")
+                made[name] = Column.printed(name, units.get(name, "-"), values, missing, first_only)
             decoded = self.decoded_blocks[key] = (made.pop(names[0]), made)  # Columns are immutable: shared
         index, made = decoded
         first = token.line + text.count("\n", 0, match.start(1))
@@ -597,12 +595,10 @@ class OutputBuilder:
             return None, body[used:]
         _no_row_after(f"{name} matrix", body[used:])
         self._check_alphas(f"{name} matrix", tuple(rows), (None,) * len(rows), first_row)
-        return Matrix(kind=kind, name=name, unit="-",
-                      rows=Column(name="ALPHA", unit="deg", values=tuple(rows),
-                                  missing=(None,) * len(rows)),
-                      columns=Column(name=axis, unit="deg", values=tuple(deltas),
-                                     missing=(None,) * len(deltas)),
-                      values=tuple(values), missing=tuple(missing), line=header.number), body[used:]
+        return Matrix.trusted(kind=kind, name=name, unit="-",
+                              rows=Column.printed("ALPHA", "deg", tuple(rows), (None,) * len(rows)),
+                              columns=Column.printed(axis, "deg", tuple(deltas), (None,) * len(deltas)),
+                              values=tuple(values), missing=tuple(missing), line=header.number), body[used:]
 
 
 # A section page prints one of these per Mach number (the named values keep the first only).
@@ -617,10 +613,10 @@ def _section_slopes(lines: list[Line]) -> Table | None:
         return None
     mach, slope, xac = (tuple(to_float(match.group(k)) for _, match in rows) for k in (1, 2, 3))
     none = (None,) * len(rows)
-    return Table(kind="section_slope", index=Column(name="MACH", unit="-", values=mach, missing=none),
-                 columns={"LIFT-CURVE-SLOPE": Column(name="LIFT-CURVE-SLOPE", unit="1/deg", values=slope, missing=none),
-                          "XAC": Column(name="XAC", unit="-", values=xac, missing=none)},
-                 line=rows[0][0].number)
+    return Table.trusted(kind="section_slope", index=Column.printed("MACH", "-", mach, none),
+                         columns={"LIFT-CURVE-SLOPE": Column.printed("LIFT-CURVE-SLOPE", "1/deg", slope, none),
+                                  "XAC": Column.printed("XAC", "-", xac, none)},
+                         line=rows[0][0].number)
 
 
 def _trim_labels(names: list[str]) -> list[str]:
@@ -872,10 +868,9 @@ def _alpha_table(lines: list[Line], index: str = "ALPHA", kind: str = "auxiliary
     for j, (name, cells) in enumerate(zip(names, zip(*rows))):
         column_values, missing = zip(*cells)
         label = name if j == 0 else prefix + name
-        columns[label] = Column(name=label, unit="deg" if name == "ALPHA" else "-", values=column_values,
-                                missing=missing)
+        columns[label] = Column.printed(label, "deg" if name == "ALPHA" else "-", column_values, missing)
     index_column = columns.pop(index)
-    return Table(kind=kind, index=index_column, columns=columns, line=lines[0].number), used
+    return Table.trusted(kind=kind, index=index_column, columns=columns, line=lines[0].number), used
 
 
 def _last_unit(lines: list[Line]) -> str | None:

@@ -159,8 +159,9 @@ class OutputBuilder:
 
     def build(self, tree: Tree) -> DatcomOutput:
         front, *rest = tree.children
-        front_lines = _lines(front.children[0]) if front.children else []
-        build = _build_kind(front_lines)
+        front_text = front.children[0] if front.children else ""
+        front_lines = _text_lines(front_text, 1)
+        build = _build_kind(front_text)
         cases: list[OutputCase] = []
         orphan_pages = [child for child in rest if child.data == "page"]
         case_trees = [child for child in rest if child.data == "case"]
@@ -187,7 +188,7 @@ class OutputBuilder:
         if not cases:
             raise self.error("no case with echoed cards or result pages: the file is cut or not a "
                              "DATCOM printed output", self.text.count("\n") or 1)
-        diagnostics = [d.model_copy(update={"file": self.source}) for d in self.diagnostics]
+        diagnostics = [d.trusted_copy(file=self.source) for d in self.diagnostics]
         return DatcomOutput(source=self.source, cases=tuple(cases), diagnostics=tuple(diagnostics),
                             build=build)
 
@@ -924,10 +925,12 @@ def _clean_echo(lines: list[Line]) -> tuple[str, list[Line]]:
     return "\n".join(card) + ("\n" if card else ""), notes
 
 
-def _build_kind(front: list[Line]) -> str:
-    if any("Preparing to start the big loop" in line.text for line in front):
+def _build_kind(front: str) -> str:
+    """A or B: which of the two DATCOM builds of the corpus printed the file's front (its lines, each ending
+    in a newline), by what only that build prints there ("unknown" when neither)."""
+    if "Preparing to start the big loop" in front:
         return "B"
-    if any(line.text.startswith(" " * 40 + "*") for line in front):
+    if ("\n" + front).find("\n" + " " * 40 + "*") >= 0:  # a line of the banner box, 40 blanks in
         return "A"
     return "unknown"
 

@@ -24,23 +24,29 @@ def outputs(corpus: Path) -> list[Path]:
     return sorted(p for p in corpus.rglob("*") if p.is_file() and (p.suffix == ".out" or p.name == "for006.dat"))
 
 
-def best_of_each(repeat: int, *works) -> list[float]:
-    """The best time of each of ``works`` over ``repeat`` rounds, each round running them all in turn.
+def best_per_file(repeat: int, texts: list[tuple[str, str]], *works) -> list[float]:
+    """Each of ``works`` over the files, in seconds: the sum over the files of its best time on each.
 
-    Interleaved, so that every figure sees the same machine: on a shared machine
-    the speed drifts by several percent over the seconds a benchmark takes.
+    In every round each file is given to all the works in turn (in turn reversed
+    every other round), so the figures of one file are taken milliseconds apart
+    and see the same machine: a shared machine's speed drifts by 10-20% over the
+    seconds a whole pass over the corpus takes, more than the ratio asked of it.
     """
-    best = [float("inf")] * len(works)
-    for _ in range(repeat):
-        for i, work in enumerate(works):
-            start = time.perf_counter()
-            work()
-            best[i] = min(best[i], time.perf_counter() - start)
-    return best
+    best = [[float("inf")] * len(texts) for _ in works]
+    order = list(range(len(works)))
+    for round_ in range(repeat):
+        for f, (source, text) in enumerate(texts):
+            for w in (order if round_ % 2 == 0 else order[::-1]):
+                start = time.perf_counter()
+                works[w](source, text)
+                elapsed = time.perf_counter() - start
+                if elapsed < best[w][f]:
+                    best[w][f] = elapsed
+    return [sum(times) for times in best]
 
 
 def measure(files: list[Path], repeat: int) -> tuple[float, float, float]:
-    """(megabytes, best read_out seconds, best baseline seconds) over ``files``, texts in memory.
+    """(megabytes, read_out seconds, baseline seconds) over ``files``, texts in memory (see :func:`best_per_file`).
 
     Each output is dropped as soon as it is read, as a batch conversion does.
     """
@@ -48,15 +54,13 @@ def measure(files: list[Path], repeat: int) -> tuple[float, float, float]:
     megabytes = sum(len(text) for _, text in texts) / 1e6
     reads_out(texts[0][1])  # build the parser once, outside the timing
 
-    def read_all() -> None:
-        for source, text in texts:
-            reads_out(text, source=source)
+    def read(source: str, text: str) -> None:
+        reads_out(text, source=source)
 
-    def baseline() -> None:
-        for _, text in texts:
-            [float(x) for x in NUMBER.findall(text)]
+    def baseline(source: str, text: str) -> None:
+        [float(x) for x in NUMBER.findall(text)]
 
-    t_read, t_base = best_of_each(repeat, read_all, baseline)
+    t_read, t_base = best_per_file(repeat, texts, read, baseline)
     return megabytes, t_read, t_base
 
 
@@ -72,7 +76,7 @@ def main() -> int:
         return 1
     megabytes, t_read, t_base = measure(files, args.repeat)
     rows = [("read_out", t_read), ("regex + float baseline", t_base)]
-    print(f"{len(files)} files, {megabytes:.2f} MB, best of {args.repeat}")
+    print(f"{len(files)} files, {megabytes:.2f} MB, best of {args.repeat} per file")
     print(f"{'':<24} {'seconds':>8} {'MB/s':>8}")
     for name, seconds in rows:
         print(f"{name:<24} {seconds:>8.3f} {megabytes / seconds:>8.1f}")

@@ -534,7 +534,7 @@ class OutputBuilder:
         None when the block of rows under the header does not decode in DATCOM's
         fields (the caller then decodes row by row).
         """
-        text = str(token)
+        text = token  # a str (lark's Token): searched and sliced as it is, not copied
         match = _ROW_BLOCK.match(text)
         if match is None:
             return None
@@ -688,11 +688,11 @@ def _lines_with(words: tuple[str, ...], lines: list[Line], text: str) -> list[Li
 
 def _line(token: Token) -> Line:
     """The one line of a landmark token (every terminal but LINES is one line, newline included)."""
-    return Line(token.line, str(token)[:-1])
+    return Line(token.line, token[:-1])  # a slice of a Token is a plain str
 
 
 def _lines(token: Token) -> list[Line]:
-    return _text_lines(str(token), token.line)
+    return _text_lines(token, token.line)
 
 
 def _text_lines(text: str, first: int) -> list[Line]:

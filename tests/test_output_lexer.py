@@ -5,7 +5,7 @@ from __future__ import annotations
 import lark
 import pytest
 
-from datcomkit.output.lexer import LandmarkLexer, leading_word
+from datcomkit.output.lexer import LandmarkLexer, landmark_line, leading_word
 from datcomkit.resources import grammar_text, lalr_parser
 from tests.conftest import CORPUS, SAMPLES
 from tests.test_output_reader import OUTPUTS
@@ -67,3 +67,10 @@ def test_the_first_word_of_each_landmark_is_read_from_its_pattern(pattern, word)
 def test_a_landmark_without_carriage_control_before_its_word_is_refused(pattern):
     with pytest.raises(ValueError, match="landmark T"):
         leading_word("T", pattern)
+
+
+def test_a_landmark_terminal_is_its_line_then_an_optional_run():
+    assert landmark_line("BANNER", "1 BANNER[^\\n]*\\n(?:RUN)?", "RUN") == "1 BANNER[^\\n]*\\n"
+    for pattern in ("1 BANNER[^\\n]*\\n", "1 BANNER[^\\n]*\\n(?:RUN)", "(?:RUN)?"):
+        with pytest.raises(ValueError, match="not a line followed by an optional LINES"):
+            landmark_line("BANNER", pattern, "RUN")

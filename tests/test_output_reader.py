@@ -211,6 +211,8 @@ LINES = FREYA.split("\n")
                                                        "schedule has 0.0 there: a row is missing"),
     # cut after the NUMBER line of the first static page's conditions (MACH ... names on line 181)
     ("\n".join(LINES[:182]) + "\n", 181, "flight-condition block cut short"),
+    # a line between the FLIGHT CONDITIONS rule (line 180) and the names line below it
+    ("\n".join(LINES[:180] + [" stray text"] + LINES[180:]) + "\n", 181, "flight-condition header cut"),
 ])
 def test_bad_input_raises_output_error_with_position(text, line, message):
     with pytest.raises(OutputError) as caught:

@@ -1,15 +1,16 @@
 """The lexer of ``grammars/out.lark``: whole lines, found by their landmarks.
 
-Every terminal of the output grammar is one whole line (a landmark: a page
-banner, a table header, ...) except ``LINES``, a run of other lines.  Lark's
+Every terminal of the output grammar is a landmark line (a page banner, a table
+header, ...) with the run of other lines after it (``LINES``, up to the next
+landmark), except ``LINES`` itself, the run before the first landmark.  Lark's
 own lexers try the ``LINES`` pattern, a negative lookahead of every landmark,
 at each line; this lexer instead finds the landmark lines with one search for
-a newline followed by any landmark (a search that starts on a literal, so the
-regex engine skips from newline to newline, and tries the landmarks only on a
-line whose first word is one of theirs) and hands out the text between two
-landmarks as one ``LINES`` token.  The tokens are the ones the grammar
-defines: the landmark patterns are read from the grammar, and the text of a
-``LINES`` token is what that terminal's pattern would match there.
+a newline followed by any landmark line (a search that starts on a literal, so
+the regex engine skips from newline to newline, and tries the landmarks only on
+a line whose first word is one of theirs) and hands out the text from one
+landmark line to the next as one token.  The tokens are the ones the grammar
+defines: the landmark patterns are read from the grammar, and a token's text is
+what its terminal's pattern would match there.
 """
 
 from __future__ import annotations
@@ -52,25 +53,40 @@ def leading_word(name: str, pattern: str) -> str:
     return "".join(atom[-1] for atom in atoms)
 
 
+def landmark_line(name: str, pattern: str, run: str) -> str:
+    """The pattern of a landmark's own line: its terminal's ``pattern`` without the optional ``run`` after it.
+
+    ValueError unless the pattern ends so (``NAME: /line/ LINES?`` in the grammar).
+    """
+    suffix = f"(?:{run})?"
+    if not pattern.endswith(suffix) or len(pattern) == len(suffix):
+        raise ValueError(f"landmark {name}: its pattern is not a line followed by an optional {RUN}")
+    return pattern[:-len(suffix)]
+
+
 class LandmarkLexer(Lexer):
-    """Lines matching a landmark terminal become that token; the runs between them ``LINES`` tokens.
+    """A line matching a landmark's line starts that token, which runs to the next one; the lines
+    before the first landmark are a ``LINES`` token.
 
     Landmarks are tried in the order of the grammar's terminals; no two of the
     grammar's landmarks match one line (their texts differ in their first words).
     """
 
     def __init__(self, lexer_conf) -> None:
-        landmarks = sorted((t for t in lexer_conf.terminals if t.name != RUN), key=lambda t: -t.priority)
-        alternatives = "|".join(f"(?P<{t.name}>{t.pattern.to_regexp()})" for t in landmarks)
+        terminals = {t.name: t for t in lexer_conf.terminals}
+        run = terminals[RUN].pattern.to_regexp()
+        landmarks = sorted((t for t in terminals.values() if t.name != RUN), key=lambda t: -t.priority)
+        lines = {t.name: landmark_line(t.name, t.pattern.to_regexp(), run) for t in landmarks}
+        alternatives = "|".join(f"(?P<{t.name}>{lines[t.name]})" for t in landmarks)
         # Most lines start with no landmark's first word: the column-1 character, the blanks
         # after it (taken once, possessively), then one of those words rules a line out
         # before the landmarks are tried one by one (a third of the time of trying them all).
-        words = sorted({re.escape(leading_word(t.name, t.pattern.to_regexp())) for t in landmarks})
+        words = sorted({re.escape(leading_word(t.name, lines[t.name])) for t in landmarks})
         self._first = re.compile(f"(?:{alternatives})")  # the first line of the text
         self._next = re.compile(f"\n(?=.[ ]*+(?:{'|'.join(words)}))(?=(?:{alternatives}))")  # a landmark line
 
     def _landmarks(self, text: str) -> Iterator[tuple[int, re.Match]]:
-        """(start, match) of every landmark line; the match's group named after the terminal ends it."""
+        """(start, match) of every landmark line; the match's group is named after the terminal."""
         first = self._first.match(text)
         if first:
             yield 0, first
@@ -79,14 +95,11 @@ class LandmarkLexer(Lexer):
 
     def lex(self, text: str) -> Iterator[Token]:  # lark's interface 0: the whole text
         line = 1
-        run_start = 0  # where the pending run of ordinary lines starts
+        kind, begin = RUN, 0  # the pending token: its terminal and where it starts
         for start, match in self._landmarks(text):
-            if start > run_start:
-                yield Token(RUN, text[run_start:start], run_start, line, 1)
-                line += text.count("\n", run_start, start)
-            end = match.end(match.lastgroup)
-            yield Token(match.lastgroup, text[start:end], start, line, 1)
-            line += 1
-            run_start = end
-        if run_start < len(text):
-            yield Token(RUN, text[run_start:], run_start, line, 1)
+            if start > begin:
+                yield Token(kind, text[begin:start], begin, line, 1)
+                line += text.count("\n", begin, start)
+            kind, begin = match.lastgroup, start
+        if begin < len(text):
+            yield Token(kind, text[begin:], begin, line, 1)

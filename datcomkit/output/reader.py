@@ -196,17 +196,14 @@ class OutputBuilder:
 
     def _case(self, tree: Tree, number: int) -> OutputCase:
         start, *children = tree.children
-        echo_lines: list[Line] = []
+        echo_lines = _lines_of(_after(start))
         dimension_line: Line | None = None
         after_dimensions: list[Line] = []
         pages: list[Tree] = []
         for child in children:
-            if isinstance(child, Token):
-                echo_lines = _lines(child)
-            elif child.data == "dimensions":
+            if child.data == "dimensions":
                 dimension_line = _line(child.children[0])
-                if len(child.children) > 1:
-                    after_dimensions = _lines(child.children[1])
+                after_dimensions = _lines_of(_after(child.children[0]))
             else:
                 pages.append(child)
         return self._case_from_pages(pages, number, start, echo_lines, dimension_line, after_dimensions)
@@ -301,28 +298,22 @@ class OutputBuilder:
     def _page(self, tree: Tree, case: int, diagnostics: list[Diagnostic]) -> Page:
         banner, *children = tree.children
         heading: list[str] = []
+        lines = _lines_of(_after(banner))  # the page's title and heading lines
+        heading += [text for line in lines if (text := line.text[1:].strip())
+                    and text != "APRIL 1976 VERSION OF DATCOM"]  # Build B's two-line banner
         condition: FlightCondition | None = None
-        text_lines: list[Line] = []  # every non-table line of the page, in order
+        text_lines = lines  # every non-table line of the page, in order
         tables: list[Table] = []
         matrices: list[Matrix] = []
         deriv: str | None = None
-        seen_conditions = False
         for child in children:
-            if isinstance(child, Token):  # LINES
-                lines = _lines(child)
-                if not seen_conditions:
-                    heading += [text for line in lines if (text := line.text[1:].strip())
-                                and text != "APRIL 1976 VERSION OF DATCOM"]  # Build B's two-line banner
-                text_lines += lines
-            elif child.data == "conditions":
-                seen_conditions = True
+            if child.data == "conditions":
                 condition, extra = self._conditions(child)
                 text_lines += extra
             else:
                 header = child.children[0]
-                body = child.children[1] if len(child.children) > 1 else None
                 unit = _last_unit(text_lines)
-                result, rest = self._table(child.data, _line(header), body, text_lines, unit)
+                result, rest = self._table(child.data, _line(header), _after(header), text_lines, unit)
                 if isinstance(result, Matrix):
                     matrices.append(result)
                 elif result is not None:
@@ -388,9 +379,13 @@ class OutputBuilder:
         return values, [table.model_copy(update={"line": table.line + shift}) for table in tables]
 
     def _conditions(self, tree: Tree) -> tuple[FlightCondition, list[Line]]:
-        rule, names, *rest = tree.children
-        lines = _lines(rest[0]) if rest else []
+        rule, names = tree.children
         names_line = _line(names)
+        if _after(rule)[1]:  # the names line must follow the rule line
+            line = _line(rule)
+            raise self.error("flight-condition header cut: expected the MACH ALTITUDE VELOCITY ... line "
+                             "right below the FLIGHT CONDITIONS line", line.number + 1)
+        lines = _lines_of(_after(names))
         if len(lines) < 3:
             raise self.error("flight-condition block cut short: expected the NUMBER and units lines "
                              "and the values row", names_line)
@@ -427,9 +422,10 @@ class OutputBuilder:
 
     # ---- tables -------------------------------------------------------------------
 
-    def _table(self, kind: str, header: Line, body: Token | None, before: list[Line], unit: str | None):
-        """Decode one table from its body token; ``before`` are the page's lines above its header,
-        ``unit`` the derivative unit they name (RAD, DEG or None)."""
+    def _table(self, kind: str, header: Line, body: tuple[int, str], before: list[Line], unit: str | None):
+        """Decode one table from the lines after its header (``body``: the number of the first, their
+        text); ``before`` are the page's lines above its header, ``unit`` the derivative unit they name
+        (RAD, DEG or None)."""
         per = {"RAD": "1/rad", "DEG": "1/deg", None: "1/deg"}[unit]
         if kind == "static_table":
             units = {name: per if name in STATIC_DERIVATIVES else "-" for name in STATIC_NAMES}
@@ -457,7 +453,7 @@ class OutputBuilder:
                               | {"ALPHA": "deg", "DELTAT": "deg", "ALIHT": "deg"}, labels)
         if kind == "section_table":
             return self._rows("section", header, body, SECTION_NAMES, {name: "-" for name in SECTION_NAMES})
-        lines = _lines(body) if body is not None else []  # a header right below another has no body
+        lines = _lines_of(body)  # none when a header is right below another
         if kind == "delta_matrix":
             title = next((line.text for line in reversed(before) if "--" in line.text), "")
             for words, matrix_kind, name in DELTA_MATRICES:
@@ -472,7 +468,7 @@ class OutputBuilder:
             return self._matrix("yawing", "CN", header, lines, "DELTAL-DELTAR")
         raise AssertionError(kind)  # pragma: no cover - the grammar has no other table
 
-    def _rows(self, kind: str, header: Line, token: Token | None, names: list[str],
+    def _rows(self, kind: str, header: Line, token: tuple[int, str], names: list[str],
               units: dict[str, str], labels: list[str] | None = None) -> tuple[Table | None, list[Line]]:
         """The table under ``header`` whose columns are ``names`` (as printed; ``labels`` name them
         in the table when a header repeats a name)."""
@@ -485,11 +481,11 @@ class OutputBuilder:
                 raise self.error(f"unreadable {kind} table header: {error}", header) from None
             self.header_bounds[(header.text, tuple(names))] = bounds
         layout = FIXED_LAYOUTS.get(kind)
-        if layout is not None and token is not None:
+        if layout is not None and token[1]:
             fast = self._fixed_rows(kind, header, token, names, units, layout)
             if fast is not None:
                 return fast
-        body = _lines(token) if token is not None else []
+        body = _lines_of(token)
         rows: list[list[tuple[float, Missing | None]]] = []
         row_lines: list[Line] = []
         used = 0
@@ -527,14 +523,14 @@ class OutputBuilder:
         index = columns.pop(labels[0])
         return Table.trusted(kind=kind, index=index, columns=columns, line=header.number), rest
 
-    def _fixed_rows(self, kind: str, header: Line, token: Token, names: list[str], units: dict[str, str],
+    def _fixed_rows(self, kind: str, header: Line, token: tuple[int, str], names: list[str], units: dict[str, str],
                     layout: FixedLayout) -> tuple[Table | None, list[Line]] | None:
         """The rows of a fixed-field table decoded column by column from the raw text.
 
         None when the block of rows under the header does not decode in DATCOM's
         fields (the caller then decodes row by row).
         """
-        text = token  # a str (lark's Token): searched and sliced as it is, not copied
+        first_line, text = token
         match = _ROW_BLOCK.match(text)
         if match is None:
             return None
@@ -552,7 +548,7 @@ class OutputBuilder:
                 made[name] = Column.printed(name, units.get(name, "-"), values, missing, first_only)
             decoded = self.decoded_blocks[key] = (made.pop(names[0]), made)  # Columns are immutable: shared
         index, made = decoded
-        first = token.line + text.count("\n", 0, match.start(1))
+        first = first_line + text.count("\n", 0, match.start(1))
         if kind in ("static", "dynamic", "downwash"):
             self._check_alphas(f"{kind} table", index.values, index.missing, first)
         rest_lines = _text_lines(text[match.end():], first + len(index))
@@ -687,12 +683,22 @@ def _lines_with(words: tuple[str, ...], lines: list[Line], text: str) -> list[Li
 
 
 def _line(token: Token) -> Line:
-    """The one line of a landmark token (every terminal but LINES is one line, newline included)."""
-    return Line(token.line, token[:-1])  # a slice of a Token is a plain str
+    """The landmark line a token starts with (every terminal but LINES starts with one)."""
+    return Line(token.line, token[:token.find("\n")])  # a slice of a Token is a plain str
+
+
+def _after(token: Token) -> tuple[int, str]:
+    """The lines of a landmark token after its landmark line: (the number of the first, their text)."""
+    return token.line + 1, token[token.find("\n") + 1:]
 
 
 def _lines(token: Token) -> list[Line]:
     return _text_lines(token, token.line)
+
+
+def _lines_of(block: tuple[int, str]) -> list[Line]:
+    """The lines of a block: (the number of its first line, its text, each line ending in a newline)."""
+    return _text_lines(block[1], block[0])
 
 
 def _text_lines(text: str, first: int) -> list[Line]:

@@ -297,9 +297,8 @@ class OutputBuilder:
 
     def _page(self, tree: Tree, case: int, diagnostics: list[Diagnostic]) -> Page:
         banner, *children = tree.children
-        heading: list[str] = []
         lines = _lines_of(_after(banner))  # the page's title and heading lines
-        heading += [text for line in lines if (text := line.text[1:].strip())
+        heading = [text for line in lines if (text := line.text[1:].strip())
                     and text != "APRIL 1976 VERSION OF DATCOM"]  # Build B's two-line banner
         condition: FlightCondition | None = None
         text_lines = lines  # every non-table line of the page, in order
@@ -468,10 +467,11 @@ class OutputBuilder:
             return self._matrix("yawing", "CN", header, lines, "DELTAL-DELTAR")
         raise AssertionError(kind)  # pragma: no cover - the grammar has no other table
 
-    def _rows(self, kind: str, header: Line, token: tuple[int, str], names: list[str],
+    def _rows(self, kind: str, header: Line, body: tuple[int, str], names: list[str],
               units: dict[str, str], labels: list[str] | None = None) -> tuple[Table | None, list[Line]]:
         """The table under ``header`` whose columns are ``names`` (as printed; ``labels`` name them
-        in the table when a header repeats a name)."""
+        in the table when a header repeats a name); ``body``: the lines below the header (the
+        number of the first, their text)."""
         labels = labels or names
         bounds = self.header_bounds.get((header.text, tuple(names)))  # a file prints each header many times
         if bounds is None:
@@ -481,15 +481,15 @@ class OutputBuilder:
                 raise self.error(f"unreadable {kind} table header: {error}", header) from None
             self.header_bounds[(header.text, tuple(names))] = bounds
         layout = FIXED_LAYOUTS.get(kind)
-        if layout is not None and token[1]:
-            fast = self._fixed_rows(kind, header, token, names, units, layout)
+        if layout is not None and body[1]:
+            fast = self._fixed_rows(kind, header, body, names, units, layout)
             if fast is not None:
                 return fast
-        body = _lines_of(token)
+        lines = _lines_of(body)
         rows: list[list[tuple[float, Missing | None]]] = []
         row_lines: list[Line] = []
         used = 0
-        for line in body:
+        for line in lines:
             content = line.text[1:].strip()
             if not content:
                 if rows and kind != "symmetric":
@@ -507,7 +507,7 @@ class OutputBuilder:
             rows.append(row)
             row_lines.append(line)
             used += 1
-        rest = body[used:]
+        rest = lines[used:]
         if not rows:
             return None, rest
         _no_row_after(f"{kind} table", rest)
@@ -523,14 +523,14 @@ class OutputBuilder:
         index = columns.pop(labels[0])
         return Table.trusted(kind=kind, index=index, columns=columns, line=header.number), rest
 
-    def _fixed_rows(self, kind: str, header: Line, token: tuple[int, str], names: list[str], units: dict[str, str],
+    def _fixed_rows(self, kind: str, header: Line, body: tuple[int, str], names: list[str], units: dict[str, str],
                     layout: FixedLayout) -> tuple[Table | None, list[Line]] | None:
         """The rows of a fixed-field table decoded column by column from the raw text.
 
         None when the block of rows under the header does not decode in DATCOM's
         fields (the caller then decodes row by row).
         """
-        first_line, text = token
+        first_line, text = body
         match = _ROW_BLOCK.match(text)
         if match is None:
             return None
@@ -690,10 +690,6 @@ def _line(token: Token) -> Line:
 def _after(token: Token) -> tuple[int, str]:
     """The lines of a landmark token after its landmark line: (the number of the first, their text)."""
     return token.line + 1, token[token.find("\n") + 1:]
-
-
-def _lines(token: Token) -> list[Line]:
-    return _text_lines(token, token.line)
 
 
 def _lines_of(block: tuple[int, str]) -> list[Line]:

@@ -517,9 +517,7 @@ class OutputBuilder:
         columns = {}
         for name, cells in zip(labels, zip(*rows)):
             values, missing = zip(*cells)
-            first_only = (len(rows) > 1 and missing[0] is None
-                          and missing.count(Missing.BLANK) == len(missing) - 1)
-            columns[name] = Column.printed(name, units.get(name, "-"), values, missing, first_only)
+            columns[name] = Column.printed(name, units.get(name, "-"), values, missing, _first_row_only(missing))
         index = columns.pop(labels[0])
         return Table.trusted(kind=kind, index=index, columns=columns, line=header.number), rest
 
@@ -541,11 +539,8 @@ class OutputBuilder:
             columns = layout.columns(block)
             if columns is None:
                 return None
-            n = len(columns[0][0])
-            made = {}
-            for name, (values, missing) in zip(names, columns):
-                first_only = n > 1 and missing[0] is None and missing.count(Missing.BLANK) == n - 1
-                made[name] = Column.printed(name, units.get(name, "-"), values, missing, first_only)
+            made = {name: Column.printed(name, units.get(name, "-"), values, missing, _first_row_only(missing))
+                    for name, (values, missing) in zip(names, columns)}
             decoded = self.decoded_blocks[key] = (made.pop(names[0]), made)  # Columns are immutable: shared
         index, made = decoded
         first = first_line + text.count("\n", 0, match.start(1))
@@ -614,6 +609,11 @@ def _section_slopes(lines: list[Line]) -> Table | None:
                          columns={"LIFT-CURVE-SLOPE": Column.printed("LIFT-CURVE-SLOPE", "1/deg", slope, none),
                                   "XAC": Column.printed("XAC", "-", xac, none)},
                          line=rows[0][0].number)
+
+
+def _first_row_only(missing: tuple[Missing | None, ...]) -> bool:
+    """True for a column DATCOM printed on its first row only: a number there, every other cell blank."""
+    return len(missing) > 1 and missing[0] is None and missing.count(Missing.BLANK) == len(missing) - 1
 
 
 def _trim_labels(names: list[str]) -> list[str]:

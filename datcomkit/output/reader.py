@@ -375,7 +375,7 @@ class OutputBuilder:
             return values, tables
         first, values, tables = seen
         shift = first_line - first
-        return values, [table.model_copy(update={"line": table.line + shift}) for table in tables]
+        return values, [table.trusted_copy(line=table.line + shift) for table in tables]
 
     def _conditions(self, tree: Tree) -> tuple[FlightCondition, list[Line]]:
         rule, names = tree.children

@@ -532,7 +532,7 @@ def _auxiliary_fields(pages: list[Page], grid: _Grid, alpha: np.ndarray, runs: i
         out[value_field] = np.full((rows, nmach, nalt), math.nan)
     printed: dict[tuple[str, int, int], int] = {}  # pages of a flight condition that printed a field
 
-    def first_time(field: str, i: int, j: int) -> int:
+    def printed_before(field: str, i: int, j: int) -> int:
         """How many pages of condition (i, j) printed ``field`` before this one."""
         seen = printed.get((field, i, j), 0)
         printed[(field, i, j)] = seen + 1
@@ -544,20 +544,20 @@ def _auxiliary_fields(pages: list[Page], grid: _Grid, alpha: np.ndarray, runs: i
             continue
         i, j = cell
         for field, name in RUN_FIELDS.items():
-            if name in page.values and (run := first_time(field, i, j)) < runs:
+            if name in page.values and (run := printed_before(field, i, j)) < runs:
                 out[field][i, j, run] = page.values[name]
         for field, name in CONDITION_FIELDS.items():
-            if name in page.values and first_time(field, i, j) == 0:
+            if name in page.values and printed_before(field, i, j) == 0:
                 out[field][i, j] = page.values[name]
         for table in page.tables:
             if table.kind == "auxiliary":
                 rows = _match(table.index.values, alpha, ALPHA_TOL)
                 for field, name in AUXILIARY_ALPHA_FIELDS.items():
-                    if name in table.columns and first_time(field, i, j) == 0:
+                    if name in table.columns and printed_before(field, i, j) == 0:
                         _put(out[field], rows, table.columns[name].values, lambda k: (k, i, j))
             elif table.kind == "fairing":
                 for mach_field, value_field, name, n in FAIRING_TABLES:
-                    if name in table.columns and first_time(value_field, i, j) == 0:
+                    if name in table.columns and printed_before(value_field, i, j) == 0:
                         k = min(len(table.index), n)
                         out[mach_field][:k, i, j] = table.index.values[:k]
                         out[value_field][:k, i, j] = table.columns[name].values[:k]

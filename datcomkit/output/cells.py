@@ -278,7 +278,9 @@ class FixedLayout:
         return columns
 
 
-_BARE_EXPONENT = re.compile(r"(?<=[\d.])(?=[-+]\d)")  # where an exponent without E starts: 5.416-002
+# Where an exponent without E starts in a fixed field (5.416-002, .5-01): a field holds one number,
+# so any count of exponent digits is one (rows, by _WORD_EXPONENT, take three as the cell regex does).
+_BARE_EXPONENT = re.compile(r"(?<=[\d.])(?=[-+]\d)")
 
 
 def _floats(texts: tuple[str, ...]) -> list[float] | None:

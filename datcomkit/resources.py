@@ -2,8 +2,11 @@
 
 They live in the top-level ``grammars/`` and ``templates/`` folders of the
 source tree, installed as the packages ``datcomkit.grammars`` and
-``datcomkit.templates``.  They are addressed only by those package names,
-the one form that works in a wheel and in an editable install alike.
+``datcomkit.templates``.  They are addressed by those package names, the one
+form that works in a wheel and in an editable install alike; only where Python
+imports ``datcomkit`` from a clone's own source tree while the installed copy
+is not editable (``python`` started in the clone after ``pip install .``) are
+those packages missing, and the clone's folders are read instead.
 """
 
 from __future__ import annotations
@@ -22,7 +25,24 @@ TEMPLATES = "datcomkit.templates"
 
 def grammar_text(name: str) -> str:
     """The text of ``grammars/<name>``."""
-    return resources.files(GRAMMARS).joinpath(name).read_text(encoding="utf-8")
+    try:
+        folder = resources.files(GRAMMARS)
+    except ModuleNotFoundError:
+        folder = source_folder("grammars")
+    return folder.joinpath(name).read_text(encoding="utf-8")
+
+
+def source_folder(name: str):
+    """The top-level folder ``name`` of the source tree this ``datcomkit`` was imported from.
+
+    ModuleNotFoundError when there is none (an installed copy misses its data packages).
+    """
+    from pathlib import Path
+
+    folder = Path(__file__).resolve().parents[1] / name
+    if not folder.is_dir():
+        raise ModuleNotFoundError(f"neither datcomkit.{name} nor the source folder {folder} exists")
+    return folder
 
 
 @lru_cache(maxsize=None)
@@ -81,8 +101,12 @@ def template_environment() -> jinja2.Environment:
     import jinja2
 
     cache = cache_folder()
+    try:
+        loader: jinja2.BaseLoader = jinja2.PackageLoader(TEMPLATES, ".")
+    except ModuleNotFoundError:
+        loader = jinja2.FileSystemLoader(str(source_folder("templates")))
     return jinja2.Environment(
-        loader=jinja2.PackageLoader(TEMPLATES, "."),
+        loader=loader,
         # compiled templates are kept per user (jinja2 checks each against its source)
         bytecode_cache=jinja2.FileSystemBytecodeCache(str(cache)) if cache is not None else None,
         undefined=jinja2.StrictUndefined,

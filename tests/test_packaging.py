@@ -56,8 +56,10 @@ def test_wheel_contains_grammars_templates_and_package(wheel):
     assert not any(name.startswith(("tests/", "samples/")) for name in names)
 
 
-def test_wheel_installed_in_a_fresh_venv_loads_grammar_and_template(wheel, tmp_path):
-    venv = tmp_path / "venv"
+@pytest.fixture(scope="module")
+def wheel_venv(wheel, tmp_path_factory):
+    """A fresh venv with the wheel installed (its runtime dependencies from this test environment)."""
+    venv = tmp_path_factory.mktemp("wheel") / "venv"
     subprocess.run([sys.executable, "-m", "venv", "--without-pip", str(venv)], check=True, timeout=120)
     python = venv / "bin" / "python"
     result = subprocess.run([sys.executable, "-m", "pip", "--python", str(python), "install", "-q",
@@ -68,12 +70,28 @@ def test_wheel_installed_in_a_fresh_venv_loads_grammar_and_template(wheel, tmp_p
     # site-packages, so datcomkit itself is the one from the wheel.
     (venv_site,) = (venv / "lib").glob("python*/site-packages")
     (venv_site / "test-deps.pth").write_text("\n".join(site.getsitepackages()) + "\n")
+    return venv
+
+
+def test_wheel_installed_in_a_fresh_venv_loads_grammar_and_template(wheel_venv, tmp_path):
+    venv, python = wheel_venv, wheel_venv / "bin" / "python"
     elsewhere = tmp_path / "elsewhere"
     elsewhere.mkdir()
     result = subprocess.run([str(python), "-c", CHECK, str(venv)], cwd=elsewhere, capture_output=True,
                             text=True, timeout=120)
     assert result.returncode == 0, result.stderr
     assert result.stdout.startswith("OK ")
+
+
+def test_python_started_in_the_clone_reads_and_emits_with_the_wheel_installed(wheel_venv):
+    # Started in the clone, Python imports the clone's datcomkit, which has no datcomkit.grammars
+    # or datcomkit.templates packages (only the wheel maps them): the clone's folders are read.
+    code = ("import datcomkit; m = datcomkit.compile('samples/freya.out', 'samples/freya.toml'); "
+            "print(datcomkit.__file__, sorted(datcomkit.emit(m, 'c')))")
+    result = subprocess.run([str(wheel_venv / "bin" / "python"), "-c", code], cwd=REPO, capture_output=True,
+                            text=True, timeout=120)
+    assert result.returncode == 0, result.stderr
+    assert result.stdout.startswith(str(REPO / "datcomkit")) and "'freya_aero.c', 'freya_aero.h'" in result.stdout
 
 
 def test_the_sources_pass_ruff():

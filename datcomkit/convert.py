@@ -126,6 +126,7 @@ def convert_one(source: str, targets: list[str], airframe: str | None, cases: di
     from .errors import DatcomError
     from .output.kinds import input_kind, read_any
     from .targets import emit
+    from .targets.sources import named_by_file
 
     result = Result(source=source)
     try:
@@ -154,11 +155,14 @@ def convert_one(source: str, targets: list[str], airframe: str | None, cases: di
                 result.summary += [f"  {line}" for line in trim(model).lines()]
             except DatcomError as error:
                 result.summary.append(f"  trim point: none ({error.message})")
+        paths = [model.source, model.airframe_source]  # the files name their inputs by file name: renamed once
+        model = named_by_file(model, paths)
+        linearization = named_by_file(linearization, paths) if linearization is not None else None
         for target in targets:
             if target == "statespace" and linear_error is not None and len(targets) > 1:
                 result.summary.append(f"  statespace: not written ({linear_error})")
                 continue
-            result.files[target] = emit(model, target, linearization=linearization)  # the inputs by file name
+            result.files[target] = emit(model, target, linearization=linearization)
     except DatcomError as error:
         result.error, result.files = str(error), {}
         if error.file is None:

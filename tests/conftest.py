@@ -48,6 +48,20 @@ def assert_as_validated(model) -> None:
     _assert_same(model, type(model).model_validate(model.model_dump()), type(model).__name__)
 
 
+def assert_groups_as_validated(card) -> None:
+    """Every namelist group of ``card`` (and of its effective cases) is what validation makes of its values.
+
+    The card reader builds the groups unvalidated (``Frozen.trusted``) after checking each value's
+    kind, size and limit itself.
+    """
+    for number, case in enumerate(card.cases, 1):
+        for group in case.namelists:
+            _assert_same(group, type(group)(**group.__dict__), f"case {number} ${group.name}")
+    for number, case in enumerate(card.effective(), 1):
+        for group in case.namelists.values():
+            _assert_same(group, type(group)(**group.__dict__), f"effective case {number} ${group.name}")
+
+
 def _assert_same(built, validated, where: str) -> None:
     from pydantic import BaseModel
 

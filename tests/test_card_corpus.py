@@ -14,7 +14,7 @@ from pathlib import Path
 import pytest
 
 from datcomkit import CardError, Severity, read_card, reads_card, write_card
-from tests.conftest import CORPUS, corpus_cards, corpus_id, needs_corpus
+from tests.conftest import CORPUS, assert_groups_as_validated, corpus_cards, corpus_id, needs_corpus
 
 pytestmark = needs_corpus
 
@@ -62,6 +62,7 @@ def test_card_reads_and_round_trips(path):
         return
     card = read_card(path)
     assert card.cases, "a card that reads has at least one case"
+    assert_groups_as_validated(card)
     text = write_card(card)
     assert all(len(line) <= 80 for line in text.splitlines())
     again = reads_card(text)

@@ -4,8 +4,9 @@ from __future__ import annotations
 
 import pytest
 
-from datcomkit import AngleUnit, LengthUnit, Severity, reads_card
+from datcomkit import AngleUnit, CardError, LengthUnit, Severity, read_card, reads_card
 from datcomkit.card.namelists import EXPR, FLTCON
+from tests.conftest import SAMPLES, assert_groups_as_validated
 
 MINIMAL = " $FLTCON NMACH=1.0, MACH(1)=0.2$\n"
 
@@ -241,3 +242,17 @@ def test_unterminated_namelist_before_a_control_card_or_the_end_is_read_up_to_th
     assert [g.name for g in card.cases[0].namelists] == ["SYNTHS", "OPTINS"]
     (d,) = [d for d in card.warnings if "not closed" in d.message]
     assert (d.line, d.column) == (2, 2) and "DATCOM reads it up to there" in d.message
+
+
+@pytest.mark.parametrize("name", ["freya.dcm", "ux6.dcm", "own_transport_ft.dcm"])
+def test_the_samples_groups_are_what_validation_makes(name):
+    """The reader builds groups unvalidated after its own checks: each equals its validated twin, type by type."""
+    assert_groups_as_validated(read_card(SAMPLES / name))
+
+
+def test_a_groups_counts_are_checked_in_reader_table_order():
+    """Two counts out of range: the first in DATCOM's reader table is the one reported (as validation did)."""
+    with pytest.raises(CardError, match=r"\$FLTCON: NMACH may be at most 20 in DATCOM"):
+        reads_card(" $FLTCON NALPHA=21.0, NMACH=30.0$\n")
+    with pytest.raises(CardError, match=r"\$BODY: NX may not be below 0"):
+        reads_card(" $BODY NX=-2.0$\n")

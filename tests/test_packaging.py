@@ -51,7 +51,8 @@ def test_wheel_contains_grammars_templates_and_package(wheel):
     assert "datcomkit/grammars/card.lark" in names
     assert "datcomkit/grammars/__init__.py" in names
     assert "datcomkit/templates/card/card.dcm.j2" in names
-    assert "datcomkit/card/namelists.py" in names
+    modules = {path.relative_to(REPO).as_posix() for path in (REPO / "datcomkit").rglob("*.py")}
+    assert modules - names == set(), "modules of the tree left out of the wheel (pyproject's packages list)"
     assert "datcomkit/py.typed" in names
     assert not any(name.startswith(("tests/", "samples/")) for name in names)
 

@@ -19,7 +19,6 @@ from dataclasses import dataclass, field
 from typing import Any
 
 from lark import Token, Tree
-from pydantic import ValidationError
 
 from ..errors import CardError, Diagnostic, Severity
 from ..fortran import REAL_MAX, has_decimal_point, nearest_whole, read_real
@@ -275,12 +274,21 @@ class CardBuilder:
                                   _target(assignment))
             self._assign(cls, specs, assignment, values, where)
             previous = assignment
+        for variable, spec in specs.items():  # in reader-table order: the first bad count is the one reported
+            value = values.get(variable)
+            if spec.kind is Kind.INTEGER and value is not None:
+                if value < 0:
+                    raise self._error(f"${name}: {variable} may not be below 0", where.get(variable, start))
+                if spec.limit is not None and value > spec.limit:
+                    raise self._error(f"${name}: {variable} may be at most {spec.limit} in DATCOM",
+                                      where.get(variable, start))
         if cls.datcom_name == "EXPR":
-            values["mach_index"] = int(name[4:])
-        try:
-            group = cls(**{k: tuple(v) if isinstance(v, list) else v for k, v in values.items()})
-        except ValidationError as error:
-            raise self._invalid(cls, name, error, where, start) from None
+            values["mach_index"] = int(name[4:])  # two digits, by the name's pattern: 0..99
+        # Every value is already of its field's type (floats, whole numbers, bools, tuples) and checked
+        # above against its size and limit: the group is built without pydantic's second look (a
+        # namelist's validator costs ~2 ms to build on first use; tests revalidate every group read).
+        group = cls.trusted(**{field: tuple(value) if isinstance(value := values.get(field), list) else value
+                               for field in cls.model_fields})
         self.current.namelists.append(group)
         if self.current.start is None:
             self.current.start = (start.line, start.column)
@@ -366,20 +374,6 @@ class CardBuilder:
                                  f"rounds it to {whole}", token.line, token.column)
                 value = whole
         return [(value, token)] * count
-
-    def _invalid(self, cls: type[Namelist], name: str, error: ValidationError,
-                 where: dict[str, Token], start: Token) -> CardError:
-        detail = error.errors()[0]
-        variable = str(detail["loc"][0]) if detail["loc"] else ""
-        token = where.get(variable, start)
-        context = detail.get("ctx") or {}
-        if detail["type"] == "less_than_equal":
-            message = f"{variable} may be at most {context['le']} in DATCOM"
-        elif detail["type"] == "greater_than_equal":
-            message = f"{variable} may not be below {context['ge']}"
-        else:
-            message = f"{variable}: {detail['msg']}"
-        return self._error(f"${name}: {message}", token)
 
     def _locate(self, case: int, namelist: str | None, variable: str | None = None) -> Position | None:
         """Where ``namelist.variable`` was last set for case ``case`` (1-based), following SAVE.

@@ -66,7 +66,8 @@ class Namelist(Frozen):
                 values[name] = overlay(values[name], value)
             else:
                 values[name] = value
-        return type(self)(**values)
+        # Both groups hold validated values and an overlay keeps their types: no second validation.
+        return self.trusted(**{name: values.get(name) for name in type(self).model_fields})
 
 
 def overlay(base: tuple[Any, ...], top: tuple[Any, ...]) -> tuple[Any, ...]:

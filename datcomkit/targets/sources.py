@@ -11,6 +11,9 @@ from __future__ import annotations
 from pathlib import Path
 
 
+_NO_TEXT = frozenset((float, int, bool, type(None)))
+
+
 def named_by_file(model, paths: list[str | None]):
     """``model`` with each of ``paths`` (the output's, the airframe file's) written as its file name wherever its text
     says it (source, provenance, notes); ``model`` itself when no path has a folder."""
@@ -38,6 +41,8 @@ def _renamed(value, names: list[tuple[str, str]]):
                 update[key] = renamed
         return value.model_copy(update=update) if update else value
     if isinstance(value, (tuple, list)):
+        if all(type(item) in _NO_TEXT for item in value):  # a table's numbers: most of a model, nothing to rename
+            return value
         items = [_renamed(item, names) for item in value]
         return value if all(a is b for a, b in zip(items, value)) else type(value)(items)
     if isinstance(value, dict):

@@ -650,9 +650,12 @@ def stability_command(ctx: click.Context, file: str, airframe: str | None, cases
                                                     "static_margin, CM [default: Cma].")
 @click.option("--alpha", "alpha_deg", type=float, metavar="DEG",
               help="A sweep's sweep.nc: the angle of attack of a coefficient over alpha (CM, CL, ...).")
+@click.option("--geometry", is_flag=True, help="Instead: a three-view of the aircraft as the card FILE (or an output's "
+                                               "echoed card) describes it, <stem>_geometry.png, with the CG and, of "
+                                               "an output, the neutral point.")
 @click.pass_context
 def plot(ctx: click.Context, file: str, output_dir: str, dpi: int, against: str | None, coefficient: str | None,
-         alpha_deg: float | None) -> None:
+         alpha_deg: float | None, geometry: bool) -> None:
     """PNG plots of the DATCOM output FILE: CL, CD, Cm against alpha, one line per flight condition
     (every Mach number and altitude printed), the drag polar, the control increments against delta.
     Of a sweep's dataset FILE (sweep.nc): a coefficient against a swept variable, one plot per
@@ -668,6 +671,24 @@ def plot(ctx: click.Context, file: str, output_dir: str, dpi: int, against: str 
         import matplotlib  # noqa: F401 - fail here, with the hint, before reading the file
     except ImportError:
         _fail(ctx, click.UsageError("plotting needs matplotlib: pip install 'datcomkit[plot]'"))
+    if geometry:
+        from .geometry_plot import geometry_image
+
+        if against or coefficient or alpha_deg is not None:
+            raise click.UsageError("--against, --coefficient and --alpha are for a sweep's dataset, not --geometry")
+        kind = _input(ctx, file)
+        if kind not in ("card", "out"):
+            _fail(ctx, click.UsageError(f"{file}: --geometry takes a card or a printed output (.out), whose echo "
+                                        "holds the card"))
+        data, lines = _run(ctx, geometry_image, file, kind, dpi=dpi)
+        root = Path(output_dir)
+        root.mkdir(parents=True, exist_ok=True)
+        target = root / f"{Path(file).stem}_geometry.png"
+        target.write_bytes(data)
+        for line in lines:
+            click.echo(line)
+        click.echo(f"wrote {target}")
+        return
     if not file.endswith(".nc") and (against or coefficient or alpha_deg is not None):
         raise click.UsageError("--against, --coefficient and --alpha are for a sweep's dataset (sweep.nc)")
     if file.endswith(".nc"):

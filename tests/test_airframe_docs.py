@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import math
 import re
+import typing
 
 import pytest
 from pydantic import BaseModel, ValidationError
@@ -26,6 +27,8 @@ def _keys() -> list[tuple[str, str]]:
         if name in INTERNAL:
             continue
         model = field.annotation
+        models = [arg for arg in typing.get_args(model) if isinstance(arg, type) and issubclass(arg, BaseModel)]
+        model = models[0] if models else model  # an optional section (Gear | None): its model
         if isinstance(model, type) and issubclass(model, BaseModel):
             for sub_name, sub in model.model_fields.items():
                 key = sub.alias or sub_name

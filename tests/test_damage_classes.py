@@ -294,8 +294,10 @@ def test_hostile_and_long_input_names_give_safe_whole_folders(tmp_path):
     made = sorted(p.name for p in (tmp_path / "out").iterdir())
     assert all(set(name) <= set("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789._-") for name in made)
     assert len(made) == 3 and all(len(name) <= 96 for name in made)
-    for name in made:   # every input's eleven files, whole
-        assert len([p for p in (tmp_path / "out" / name).rglob("*") if p.is_file()]) == 11
+    expected = sum(len(datcomkit.emit(datcomkit.compile(folder / "1abc.out"), target))
+                   for target in ("python", "c", "jsbsim", "statespace"))
+    for name in made:   # every input's files, whole
+        assert len([p for p in (tmp_path / "out" / name).rglob("*") if p.is_file()]) == expected == 16
     assert (tmp_path / "out" / "1abc" / "statespace" / "aircraft_1abc_statespace.m").is_file()
 
 

@@ -148,6 +148,8 @@ answer["load_warnings"] = warnings()
 if answer["loaded"]:
     manager = fdm.get_property_manager()
     for path in sorted(Path(request["root"], "aircraft", request["name"]).rglob("*.xml")):
+        if path.parent.name == "Models" or path.name.endswith("-set.xml"):
+            continue  # FlightGear's files: their properties are FlightGear's, not JSBSim's
         for element in ET.parse(path).iter():
             if element.tag in ("property", "independentVar", "input") and element.text:
                 name = element.text.strip()
@@ -478,9 +480,14 @@ def test_the_output_is_deterministic(freya):
 
 def test_the_folder_layout_and_every_file_starts_with_the_banner(freya):
     files = emit_jsbsim(freya)
-    assert sorted(files) == ["aircraft/freya/aero.xml", "aircraft/freya/engine/datcomkit_direct.xml",
-                             "aircraft/freya/engine/datcomkit_motor.xml", "aircraft/freya/freya.xml"]
+    assert sorted(files) == ["aircraft/freya/Models/freya.ac", "aircraft/freya/Models/freya.xml",
+                             "aircraft/freya/aero.xml", "aircraft/freya/engine/datcomkit_direct.xml",
+                             "aircraft/freya/engine/datcomkit_motor.xml", "aircraft/freya/freya-set.xml",
+                             "aircraft/freya/freya.xml", "aircraft/freya/launch_init.xml", "scripts/freya_launch.xml"]
+    assert files["aircraft/freya/Models/freya.ac"].startswith("AC3Db\n")  # AC3D has no comments: no banner
     for path, text in files.items():
+        if path.endswith(".ac"):
+            continue
         assert text.startswith("<!--\n"), path
         head = text[:text.index("-->")]
         for line in banner_lines(freya, "jsbsim"):
@@ -496,7 +503,8 @@ def test_a_hostile_name_gives_well_formed_xml_that_loads(freya, tmp_path):
     stem = identifier(name).lower()
     assert f"aircraft/{stem}/{stem}.xml" in files
     for path, text in files.items():
-        ET.fromstring(text)  # every file is well-formed XML
+        if not path.endswith(".ac"):  # the AC3D model is not XML
+            ET.fromstring(text)  # every other file is well-formed XML
         assert text.isascii(), path
     root = ET.fromstring(files[f"aircraft/{stem}/{stem}.xml"])
     assert root.get("name") == name  # the name survives, newline and all

@@ -160,16 +160,26 @@ SCHEMA = CORPUS.parent / "jsbsim" / "JSBSim.xsd"
 
 def test_the_emitted_files_pass_jsbsims_own_schema():
     """JSBSim is silent about elements it does not know, so the aircraft and aerodynamics files are checked
-    against its JSBSim.xsd (../shared/jsbsim, not shipped: LGPL).  The engine and thruster files are not: the
-    schema declares no electric_engine or direct root element."""
+    against its JSBSim.xsd and the scripts against JSBSimScript.xsd (../shared/jsbsim, not shipped: LGPL).  Not
+    checked: the engine and thruster files (the schema declares no electric_engine or direct root element), the
+    initialization files (no schema) and FlightGear's files (its own PropertyList format)."""
     etree = pytest.importorskip("lxml.etree", reason="lxml (the test extra) is not installed")
     if not SCHEMA.is_file():
         pytest.skip(f"{SCHEMA} is not here: JSBSim's schema is shared project data, not shipped")
-    schema = etree.XMLSchema(etree.parse(str(SCHEMA)))
+    aircraft = etree.XMLSchema(etree.parse(str(SCHEMA)))
+    scripts = etree.XMLSchema(etree.parse(str(SCHEMA.with_name("JSBSimScript.xsd"))))
     models = [datcomkit.compile(output, airframe) for output, airframe in AIRCRAFT.values() if output.exists()]
     models.append(datcomkit.compile(SAMPLES / "freya.out", loads_airframe(PROPELLER_FREYA)))
+    checked = {"aircraft": 0, "script": 0}
     for model in models:
+        name = datcomkit.targets.base.identifier(model.name).lower()
         for path, text in datcomkit.emit(model, "jsbsim").items():
-            if "/engine/" in path:
+            if path.startswith("scripts/"):
+                schema, kind = scripts, "script"
+            elif path in (f"aircraft/{name}/{name}.xml", f"aircraft/{name}/aero.xml"):
+                schema, kind = aircraft, "aircraft"
+            else:
                 continue
             assert schema.validate(etree.fromstring(text.encode())), (path, list(schema.error_log)[:3])
+            checked[kind] += 1
+    assert checked["aircraft"] == 2 * len(models) and checked["script"] == len(models)

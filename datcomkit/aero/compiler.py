@@ -44,6 +44,8 @@ from .assembly import assemble
 from .cases import CompileError, Device
 from .inventory import inventory
 from .model import AeroModel, Lookup, MassProperties
+from .gear import gear_layout
+from .geometry import Geometry, card_geometry
 from .planform import MeanChord, mean_chord
 from .thrust import ThrustModel
 
@@ -506,12 +508,41 @@ def compile_model(output: DatcomOutput | None, airframe=None, *, name: str | Non
     if model.thrust.provenance.startswith("defaulted"):
         model = model.model_copy(update={"defaulted": model.defaulted + ("thrust",)})
     if airframe is not None:
-        return model.model_copy(update={"flight": airframe.flight, "flight_note": "the airframe file's [flight]"})
-    from .default_flight import default_flight
+        model = model.model_copy(update={"flight": airframe.flight, "flight_note": "the airframe file's [flight]"})
+    else:
+        from .default_flight import default_flight
 
-    flight, note = default_flight(model, condition)
-    return model.model_copy(update={"flight": flight, "flight_note": note,
-                                    "defaulted": model.defaulted + (("trim",) if flight is not None else ())})
+        flight, note = default_flight(model, condition)
+        model = model.model_copy(update={"flight": flight, "flight_note": note,
+                                         "defaulted": model.defaulted + (("trim",) if flight is not None else ())})
+    return _with_gear(model, _geometry(datcom), airframe)
+
+
+def _geometry(datcom: _Datcom | None) -> Geometry | None:
+    """The aircraft's geometry from the card's effective cases (:func:`.geometry.card_geometry`: the most complete
+    case, with the control surfaces of the others), or None without a card or with nothing drawn in it."""
+    if datcom is None:
+        return None
+    geometry = card_geometry(datcom.effective)
+    return geometry if geometry.body is not None or geometry.surfaces else None
+
+
+def _with_gear(model: AeroModel, geometry: Geometry | None, airframe) -> AeroModel:
+    """``model`` with the card's geometry and the contact points of :mod:`.gear` (the airframe file's [gear], else
+    a tricycle placed from the geometry: when that cannot be placed, a warning and no gear)."""
+    given = airframe.gear if airframe is not None else None
+    place = model.cg if model.cg is not None else model.moment_reference
+    if place is None or (geometry is None and given is None):
+        return model.model_copy(update={"geometry": geometry})
+    g = model.flight.g if model.flight is not None else GRAVITY
+    try:
+        gear = gear_layout(geometry, given, model.mass.mass, g, place)
+    except CompileError as error:
+        if given is not None:
+            raise CompileError(error.message, file=airframe.source) from None
+        return model.model_copy(update={"geometry": geometry, "warnings": model.warnings + (
+            f"no landing gear for JSBSim: {error.message}",)})
+    return model.model_copy(update={"geometry": geometry, "gear": gear})
 
 
 UNFINISHED = "the output ends without DATCOM's '1 END OF JOB.': the run did not finish or the file is cut"

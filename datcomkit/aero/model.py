@@ -41,6 +41,8 @@ from ..base import Frozen
 from ..derive.airframe import Flight, Propulsion
 from . import buildup
 from .cases import Assembly
+from .gear import GearLayout
+from .geometry import Geometry
 from .planform import MeanChord
 from .thrust import ThrustModel
 from .buildup import COEFFICIENTS, Term
@@ -187,6 +189,8 @@ class AeroModel(Frozen):
     propulsion: Propulsion = Propulsion()
     thrust: ThrustModel | None = None  # None: no thrust (a model built without the compiler)
     wing: MeanChord | None = None  # the wing's mean aerodynamic chord, from the card's planform (None: no card)
+    geometry: Geometry | None = None  # the basic case's card geometry [m], DATCOM's axes (None: no card)
+    gear: GearLayout | None = None  # the JSBSim aircraft's contact points (None: no geometry to place them on)
     warnings: tuple[str, ...] = ()  # what the user must know of the output the model came from (a cut file, ...)
     machs: tuple[float, ...] = ()  # the Mach numbers DATCOM computed the basic tables at (() without an output)
 

@@ -36,8 +36,9 @@ class MeanChord(Frozen):
     provenance: str
 
 
-def _panels(wing) -> list[tuple[float, float, float, float]] | None:
-    """(c_in, c_out, span, sweep at CHSTAT [rad]) of each panel, inboard first; None when a value is missing."""
+def panels(wing) -> list[tuple[float, float, float, float]] | None:
+    """(c_in, c_out, span, sweep at CHSTAT [rad]) of each panel of a planform group ($WGPLNF, $HTPLNF,
+    $VTPLNF, $VFPLNF), inboard first, lengths in the card's unit; None when a value is missing."""
     root, tip, semi = wing.CHRDR, wing.CHRDTP, wing.SSPN
     if root is None or tip is None or semi is None or not (root > 0 and tip >= 0 and semi > 0):
         return None
@@ -52,15 +53,15 @@ def _panels(wing) -> list[tuple[float, float, float, float]] | None:
 def mean_chord(effective) -> MeanChord | None:
     """The MAC of the wing of an effective case (the module docstring), or None without a usable $WGPLNF."""
     wing = effective.get("WGPLNF") if effective is not None else None
-    panels = _panels(wing) if wing is not None else None
-    if panels is None:
+    pieces = panels(wing) if wing is not None else None
+    if pieces is None:
         return None
     synths = effective.get("SYNTHS")
     apex = synths.XW if synths is not None and synths.XW is not None else 0.0
     station = wing.CHSTAT or 0.0
     x_root, y_root = apex, 0.0
     areas, chords, leading_edges, stations = [], [], [], []
-    for c_in, c_out, span, sweep in panels:
+    for c_in, c_out, span, sweep in pieces:
         tan_le = math.tan(sweep) + station * (c_in - c_out) / span
         area = span * (c_in + c_out) / 2.0
         y = span / 3.0 * (c_in + 2.0 * c_out) / (c_in + c_out)
@@ -71,7 +72,7 @@ def mean_chord(effective) -> MeanChord | None:
         x_root, y_root = x_root + span * tan_le, y_root + span
     total = sum(areas)
     metres = Quantity.LENGTH.si_factor(LengthUnit(effective.dim.value))
-    kind = "cranked" if len(panels) == 2 else "straight-tapered"
+    kind = "cranked" if len(pieces) == 2 else "straight-tapered"
     return MeanChord(mac=sum(a * c for a, c in zip(areas, chords)) / total * metres,
                      x_le=sum(a * x for a, x in zip(areas, leading_edges)) / total * metres,
                      y=sum(a * y for a, y in zip(areas, stations)) / total * metres,

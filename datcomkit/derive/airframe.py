@@ -21,6 +21,10 @@ with its unit and default in a table, which ``tests/test_airframe_docs.py`` hold
                    000's law, with S_prop_C_prop_m2 and k_m_s); thrust_z_m (the thrust line below
                    the CG, default 0); for the "paper" method S_prop_C_prop_m2 (or S_prop_m2 and
                    C_prop), k2_delta_T (or k_m_s and delta_T), or X_dT_m_s2
+    [gear]         type = "tricycle" | "taildragger" | "none" (launch = "hand" | "catapult",
+                   launch_speed_m_s); nose_x_m, main_x_m, main_y_m, tail_x_m, ground_z_m (DATCOM's
+                   axes), static_compression_m, damping_ratio: the JSBSim aircraft's landing gear
+                   (default: a tricycle placed from the card's geometry, :mod:`datcomkit.aero.gear`)
     [coefficients] terms of the model by the names of :mod:`datcomkit.vocabulary` (CL0, CLa, Cmq,
                    Clp, Cnda, ...; seed 000's CMq, CMa, ... are accepted as aliases), per radian;
                    they are constant over alpha and Mach and override DATCOM's (source "given")
@@ -201,6 +205,43 @@ class Propulsion(_Finite):
         return 0.0
 
 
+class Gear(_Finite):
+    """The landing gear of the JSBSim aircraft (:mod:`datcomkit.aero.gear`), in DATCOM's axes [m] (card origin,
+    x aft, z up; ``main_y_m`` the half-track).  Each place not given is taken from the card's geometry.
+
+    ``type`` "tricycle" (nose wheel) or "taildragger" (tail wheel); "none" for an aircraft launched by hand or
+    by catapult (``launch``), whose JSBSim script then starts it in the air at ``launch_speed_m_s`` (default
+    the trim airspeed).  ``static_compression_m`` is each leg's deflection under its share of the weight (the
+    spring is sized from it), ``damping_ratio`` each leg's fraction of critical damping.
+    """
+
+    kind: Literal["tricycle", "taildragger", "none"] = Field("tricycle", alias="type")
+    nose_x: float | None = Field(None, alias="nose_x_m")
+    main_x: float | None = Field(None, alias="main_x_m")
+    main_y: float | None = Field(None, alias="main_y_m", gt=0)
+    tail_x: float | None = Field(None, alias="tail_x_m")
+    ground_z: float | None = Field(None, alias="ground_z_m")
+    static_compression: float | None = Field(None, alias="static_compression_m", gt=0)
+    damping_ratio: float = Field(0.6, gt=0, le=2.0)
+    launch: Literal["hand", "catapult"] | None = None
+    launch_speed: float | None = Field(None, alias="launch_speed_m_s", gt=0)
+
+    @model_validator(mode="after")
+    def _consistent(self) -> Gear:
+        if self.kind == "none":
+            wheels = [key for key, value in (("nose_x_m", self.nose_x), ("main_x_m", self.main_x),
+                                             ("main_y_m", self.main_y), ("tail_x_m", self.tail_x)) if value is not None]
+            if wheels:
+                raise ValueError(f"type = \"none\" has no wheels to place: {', '.join(wheels)} given")
+        elif self.launch is not None or self.launch_speed is not None:
+            raise ValueError(f"launch and launch_speed_m_s are for type = \"none\" (a {self.kind} takes off)")
+        if self.kind == "tricycle" and self.tail_x is not None:
+            raise ValueError("tail_x_m is a taildragger's tail wheel: a tricycle has a nose wheel (nose_x_m)")
+        if self.kind == "taildragger" and self.nose_x is not None:
+            raise ValueError("nose_x_m is a tricycle's nose wheel: a taildragger has a tail wheel (tail_x_m)")
+        return self
+
+
 class Airframe(_Finite):
     """An airframe file, validated (see the module docstring for the keys and units)."""
 
@@ -209,6 +250,7 @@ class Airframe(_Finite):
     reference: Reference = Reference()
     flight: Flight
     propulsion: Propulsion = Propulsion()
+    gear: Gear | None = None  # None: no [gear] section, a tricycle placed from the card's geometry
     coefficients: dict[str, float] = {}
     source: str | None = None
 

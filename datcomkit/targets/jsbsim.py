@@ -87,6 +87,8 @@ import itertools
 import math
 import re
 
+import numpy as np
+
 from ..aero import buildup
 from ..aero.buildup import COEFFICIENTS
 from ..aero.model import AeroModel, Lookup
@@ -269,6 +271,79 @@ def _inches(point: tuple[float, float] | None) -> dict[str, str]:
     return {"x": number(x / INCH), "y": "0.0", "z": number(z / INCH)}
 
 
+LBF_PER_FT = LBF / FT  # N/m in one lbf/ft (springs; dampers likewise in lbf s/ft)
+
+
+def _contacts(model: AeroModel) -> list[dict]:
+    """The ground reactions' contact points, in JSBSim's units (:mod:`datcomkit.aero.gear`)."""
+    gear = model.gear
+    if gear is None:
+        return []
+    out = []
+    for c in gear.contacts:
+        what = (f"static load {c.load:.6g} N, spring {c.spring:.6g} N/m, damper {c.damping:.6g} N s/m"
+                if c.kind == "BOGEY" else "structure: a crash is a contact")
+        out.append({"name": c.name, "kind": c.kind, **_inches((c.x, c.z)), "y": number(c.y / INCH),
+                    "static_friction": number(c.static_friction), "dynamic_friction": number(c.dynamic_friction),
+                    "rolling_friction": number(c.rolling_friction), "spring": number(c.spring / LBF_PER_FT),
+                    "damping": number(c.damping / LBF_PER_FT), "brake": c.brake,
+                    "steer": number(math.degrees(c.steer)) if c.steer else None,
+                    "comment": xml_comment(f"{c.name}: x {c.x:.4g} m, y {c.y:.4g} m, z {c.z:.4g} m; {what}")})
+    return out
+
+
+def _gear_title(model: AeroModel) -> tuple[str, list[str]]:
+    gear = model.gear
+    if gear is None:
+        return ("no geometry to place contact points on (no DATCOM card with a body or wing): the aircraft "
+                "cannot stand on the ground"), []
+    if gear.kind == "none":
+        title = f"No landing gear: a {gear.launch}-launched aircraft (its script starts it in the air)"
+    else:
+        title = f"A {gear.kind} landing gear, ground line at z {gear.ground_z:.4g} m"
+    return xml_comment(title), [xml_comment(note) for note in gear.notes]
+
+
+def _eye(model: AeroModel) -> tuple[dict[str, str], str]:
+    """The pilot's eye point (JSBSim's EYEPOINT) and where it came from."""
+    body = model.geometry.body if model.geometry is not None else None
+    if body is None or len(body.x) < 2:
+        cg = model.cg if model.cg is not None else model.moment_reference
+        return _inches(cg), "EYEPOINT at the CG: the card has no body to seat a pilot in"
+    x = body.x[0] + EYE_FRACTION * (body.x[-1] - body.x[0])
+    radius = float(np.interp(x, body.x, body.radius))
+    z = float(np.interp(x, body.x, body.z_center)) + 0.5 * radius
+    return _inches((x, z)), (f"EYEPOINT an estimate: {EYE_FRACTION:.0%} of the body's length aft of its nose, "
+                             "half its radius above its axis")
+
+
+EYE_FRACTION = 0.15
+
+
+def _wing_incidence(model: AeroModel) -> str | None:
+    """The wing's incidence (SYNTHS ALIW) [deg] for the metrics, None without a wing in the card's geometry."""
+    wing = model.geometry.surface("wing") if model.geometry is not None else None
+    return number(math.degrees(wing.incidence)) if wing is not None else None
+
+
+def _pitch_hold(model: AeroModel) -> dict | None:
+    """The scripts' pitch hold (:mod:`.takeoff`), None when the model has no elevator to hold with."""
+    from .takeoff import OMEGA, ZETA, plan
+
+    g = model.flight.g if model.flight is not None else G0
+    try:
+        numbers = plan(model, g)
+    except EmitError:
+        return None
+    leveller = {"k_phi": number(numbers["k_phi"]), "k_p": number(numbers["k_p"])} if "k_phi" in numbers else {}
+    return {**numbers, **leveller, "k_theta": number(numbers["k_theta"]), "k_q": number(numbers["k_q"]),
+            "omega": OMEGA, "zeta": ZETA,
+            "v_rotate_kts": f"{numbers['v_rotate'] / KNOT:.1f}", "theta_cmd": number(numbers["theta_climb"])}
+
+
+KNOT = 1852.0 / 3600.0  # m/s
+
+
 def emit_jsbsim(model: AeroModel) -> dict[str, str]:
     """The aircraft folder of ``model`` for a JSBSim data root: ``{relative path: text}``."""
     name = identifier(model.name).lower()
@@ -279,6 +354,9 @@ def emit_jsbsim(model: AeroModel) -> dict[str, str]:
         if not (math.isfinite(value) and value > 0.0):
             raise EmitError(f"{what} = {value!r}: JSBSim needs a positive, finite value")
     weight_lbf = model.mass.mass / LB  # lbs mass; JSBSim's weight in lbf at standard gravity
+    pitch_hold = _pitch_hold(model)
+    eye, eye_origin = _eye(model)
+    gear_title, gear_notes = _gear_title(model)
     aerorp = model.moment_reference
     cg = model.cg if model.cg is not None else aerorp
     context = {
@@ -303,7 +381,14 @@ def emit_jsbsim(model: AeroModel) -> dict[str, str]:
         "rudder_limit": number(_limit(model, "delta_r")),
         "flap_limit": number(_limit(model, "delta_f")),
         "flap_norm_gain": number(1.0 / _limit(model, "delta_f")),
+        "elevator_norm_gain": number(1.0 / _limit(model, "delta_e")),
+        "aileron_norm_gain": number(1.0 / _limit(model, "delta_a")),
+        "rudder_norm_gain": number(1.0 / _limit(model, "delta_r")),
+        "wing_incidence_deg": _wing_incidence(model),
+        "contacts": _contacts(model),
+        "pitch_hold": pitch_hold,
         "alpha_limits": _alpha_limits(model),
+        "eye": eye, "eye_origin": xml_comment(eye_origin), "gear_title": gear_title, "gear_notes": gear_notes,
         **_propulsion(model),
         "tables": tables,
         "sums": _sums(model),
@@ -313,9 +398,15 @@ def emit_jsbsim(model: AeroModel) -> dict[str, str]:
               "rho": RHO, "speed": SPEED},
     }
     env = environment()
-    return {
+    files = {
         f"{folder}/{name}.xml": env.get_template("jsbsim/aircraft.xml.j2").render(**context),
         f"{folder}/aero.xml": env.get_template("jsbsim/aero.xml.j2").render(**context),
         f"{folder}/engine/datcomkit_motor.xml": env.get_template("jsbsim/motor.xml.j2").render(**context),
         f"{folder}/engine/datcomkit_direct.xml": env.get_template("jsbsim/direct.xml.j2").render(**context),
     }
+    from .flightgear import flightgear_files
+    from .scripts import script_files
+
+    files.update(script_files(model, name, context))
+    files.update(flightgear_files(model, name, context))
+    return files

@@ -3,13 +3,15 @@
 Each aircraft with wheels is run by its own emitted script (``scripts/<name>_takeoff.xml``): at rest with the
 brakes set it settles on its gear (after the first 2 s, the CG's height changes by less than 0.05 ft over the
 next 3 s of the settling and a 10 s hold, and the oscillation does not grow), then, released at full throttle, it
-accelerates, rotates at V_R and climbs; after lift-off no contact point touches the ground again.  The aircraft
+accelerates, rotates at V_R and climbs; after lift-off no contact point touches the ground again (the trainer also
+on a tail wheel: it rests at its three-point attitude).  The aircraft
 without gear (Freya, UX-6: hand-launched) fly their launch script: they climb from the launch and never touch.
 """
 
 from __future__ import annotations
 
 import json
+import math
 import os
 import subprocess
 import sys
@@ -30,6 +32,8 @@ GEARED = {
     "navion": (CORPUS / "Navion" / "Navion.out", SAMPLES / "navion.toml"),
     "trainer": (Path(__file__).parent / "data" / "own_trainer_ft" / "own_trainer_ft.out",
                 Path(__file__).parent / "data" / "own_trainer_ft" / "own_trainer.toml"),
+    "trainer_taildragger": (Path(__file__).parent / "data" / "own_trainer_ft" / "own_trainer_ft.out",
+                            Path(__file__).parent / "data" / "own_trainer_ft" / "own_trainer_taildragger.toml"),
 }
 LAUNCHED = {"freya": (SAMPLES / "freya.out", SAMPLES / "freya.toml"),
             "ux6": (SAMPLES / "ux6.out", SAMPLES / "ux6.toml")}
@@ -97,11 +101,16 @@ def test_the_aircraft_settles_on_its_gear_with_the_brakes_set(name, tmp_path):
     last = [hi for ti, hi in after if ti >= 10.0]
     assert max(last) - min(last) <= max(first) - min(first) + 1e-6
     assert all(w == 1.0 for w in run["columns"]["gear/wow"][-100:]), "the wheels must carry it"
-    # It stands on its wheels, not on its belly: the CG stays at the height the gear was placed for.
+    # It stands on its wheels, not on its belly: the CG at the height the gear was placed for, at the attitude
+    # it rests at (level on a tricycle, nose up on a taildragger), the main wheels' contact on the ground line.
     model = run["model"]
-    ground = model.gear.ground_z
-    cg_z = (model.cg or model.moment_reference)[1]
-    assert abs(heights[-1] * 0.3048 - (cg_z - ground)) < 0.02 * (cg_z - ground) + 0.01
+    main = next(w for w in model.gear.wheels if w.name == "LEFT_MAIN")
+    x_cg, z_cg = model.cg or model.moment_reference
+    theta = math.radians(run["columns"]["attitude/theta-deg"][-1])
+    placed = -((model.gear.ground_z - z_cg) * math.cos(theta) - (main.x - x_cg) * math.sin(theta))
+    assert abs(heights[-1] * 0.3048 - placed) < 0.02 * placed + 0.01
+    if model.gear.kind == "taildragger":
+        assert math.degrees(theta) == pytest.approx(11.0, abs=0.5)
 
 
 @pytest.mark.parametrize("name", sorted(GEARED))

@@ -16,7 +16,8 @@ file gives is kept, the rest follows from it and the geometry):
 * the half-track: the turnover angle (the CG's height over its distance to the line through the nose and a
   main wheel) at most :data:`TURNOVER` (55 deg), and the main wheels outside the body (1.1 of its radius);
 * a taildragger: the main wheels 15 deg ahead of the CG, the tail wheel at 95 % of the body's length,
-  raised so that the aircraft sits at :data:`THREE_POINT` (11 deg) nose up on its three wheels.
+  raised so that the aircraft sits at :data:`THREE_POINT` (11 deg) nose up on its three wheels, the ground line
+  lowered until the body aft of the main wheels clears that attitude's ground by the clearance.
 
 **Legs.**  Each wheel carries its static share of the weight (the moment balance about the CG); its spring
 is that share over the leg's static compression (given, else 8 % of the CG's height: ~0.1 m for a light
@@ -130,8 +131,18 @@ def gear_layout(geometry, gear: Gear | None, mass: float, g: float, cg: tuple[fl
                                f"main wheels (x {main_x:.3f} m): move them in the airframe file's [gear]")
         other_z = ground
     else:
-        main_x = gear.main_x if gear.main_x is not None else xcg - (zcg - ground) * math.tan(TIP_BACK)
         other_x = gear.tail_x if gear.tail_x is not None else outline.nose + TAIL_FRACTION * outline.length
+        for _ in range(3):  # the body aft of the main wheels stays above the three-point line (the mains move
+            main_x = gear.main_x if gear.main_x is not None else xcg - (zcg - ground) * math.tan(TIP_BACK)
+            if gear.ground_z is not None:  # forward as the ground goes down)
+                break
+            lowered = min([ground] + [z - (x - main_x) * math.tan(THREE_POINT) - outline.clearance
+                                      for x, z in outline.underside if x > main_x])
+            if lowered >= ground - 1e-9:
+                break
+            ground = lowered
+        if gear.ground_z is None and ground < outline.lowest - outline.clearance - 1e-9:
+            notes.append(f"ground line lowered to z {ground:.3f} m: the tail cone clears the three-point line")
         if not main_x < xcg < other_x:
             raise CompileError(f"the CG (x {xcg:.3f} m) must lie between the main wheels (x {main_x:.3f} m) and the "
                                f"tail wheel (x {other_x:.3f} m): move them in the airframe file's [gear]")
@@ -140,7 +151,12 @@ def gear_layout(geometry, gear: Gear | None, mass: float, g: float, cg: tuple[fl
     height = zcg - ground
     if not height > 0.0:
         raise CompileError(f"the ground line (z {ground:.3f} m) must be below the CG (z {zcg:.3f} m)")
-    share = abs(main_x - xcg) / abs(main_x - other_x)  # of the weight, on the nose or tail wheel
+    # The share of the weight on the nose or tail wheel: the moment balance about the CG, with the lever arms
+    # along the ground at the attitude the aircraft rests at (level, or the three-point attitude).
+    rest = 0.0 if gear.kind == "tricycle" else THREE_POINT
+    arm_main = (main_x - xcg) * math.cos(rest) + (ground - zcg) * math.sin(rest)
+    arm_other = (other_x - xcg) * math.cos(rest) + (other_z - zcg) * math.sin(rest)
+    share = abs(arm_main) / abs(arm_main - arm_other)
     half_track = gear.main_y if gear.main_y is not None else _half_track(outline, xcg, other_x, main_x, height)
     compression = gear.static_compression if gear.static_compression is not None else COMPRESSION_FRACTION * height
     if gear.static_compression is None:

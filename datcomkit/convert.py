@@ -192,6 +192,14 @@ def summary(model) -> list[str]:
         lines.append(f"  trim: {model.flight_note}")
     elif model.flight is None:
         lines.append(f"  trim: none ({model.flight_note})")
+    if model.gear is not None:
+        given = model.airframe_source is not None and not any("wheels at" in note for note in model.gear.notes)
+        how = "the airframe file's [gear]" if given else "placed from the card's geometry"
+        kind = (f"none ({model.gear.launch} launch)" if model.gear.kind == "none" else f"{model.gear.kind}, {how}")
+        lines.append(f"  gear (JSBSim): {kind}" + (f"; {'; '.join(model.gear.notes)}" if model.gear.notes else ""))
+    from .targets.jsbsim_engines import summary_lines
+
+    lines += [f"  {line}" for line in summary_lines(model)]  # a JSBSim engine: its trim is not datcomkit's
     return lines
 
 

@@ -20,7 +20,13 @@ with its unit and default in a table, which ``tests/test_airframe_docs.py`` hold
     [propulsion]   law = "constant" (T = dT thrust_max_N; default the weight) or "propeller" (seed
                    000's law, with S_prop_C_prop_m2 and k_m_s); thrust_z_m (the thrust line below
                    the CG, default 0); for the "paper" method S_prop_C_prop_m2 (or S_prop_m2 and
-                   C_prop), k2_delta_T (or k_m_s and delta_T), or X_dT_m_s2
+                   C_prop), k2_delta_T (or k_m_s and delta_T), or X_dT_m_s2; the JSBSim aircraft's
+                   engine = "thrust_law" (default: the law above, flown exactly) | "piston" | "electric" (a
+                   propeller, :mod:`datcomkit.targets.jsbsim_engines`) with power_W (shaft power at full
+                   throttle, required), propeller_diameter_m (default Raymer's 22 in x (power/hp)^(1/4),
+                   with a known rpm a tip speed of at most 290 m/s), propeller_rpm (default 2700 for a
+                   piston, for an electric motor the rpm of a power coefficient 0.04) and, piston only,
+                   fuel_kg (default 10 % of mass_kg, which includes it)
     [gear]         type = "tricycle" | "taildragger" | "none" (launch = "hand" | "catapult",
                    launch_speed_m_s); nose_x_m, main_x_m, main_y_m, tail_x_m, ground_z_m (DATCOM's
                    axes), static_compression_m, damping_ratio: the JSBSim aircraft's landing gear
@@ -172,6 +178,10 @@ class Propulsion(_Finite):
 
     Seed 000's Table 3 (the "paper" linear model) reads the propeller's constants as it prints them:
     X_u gets -rho S_prop C_prop u/m, X_dT = rho S_prop C_prop k^2 dT / m (``k2_delta_T``), or ``X_dT_m_s2``.
+
+    ``engine`` is what the JSBSim aircraft flies: "thrust_law" (the default) the law above, exactly; "piston" or
+    "electric" a fixed-pitch propeller turned by a JSBSim engine of ``power_W`` [W], whose thrust is then the
+    propeller's, not the law's (:mod:`datcomkit.targets.jsbsim_engines` states every default and rule).
     """
 
     law: Literal["constant", "propeller"] = "constant"
@@ -185,6 +195,30 @@ class Propulsion(_Finite):
     k: float | None = Field(None, alias="k_m_s", ge=0)
     delta_T: float | None = Field(None, ge=0)
     X_dT: float | None = Field(None, alias="X_dT_m_s2")
+
+    # The JSBSim aircraft's engine (datcomkit.targets.jsbsim_engines); "thrust_law" flies the law above exactly.
+    engine: Literal["thrust_law", "piston", "electric"] = "thrust_law"
+    power: float | None = Field(None, alias="power_W", gt=0)  # W, shaft power at full throttle
+    propeller_diameter: float | None = Field(None, alias="propeller_diameter_m", gt=0)  # m
+    propeller_rpm: float | None = Field(None, gt=0)  # rev/min at the design point
+    fuel: float | None = Field(None, alias="fuel_kg", gt=0)  # kg, piston only; part of [mass] mass_kg
+
+    @model_validator(mode="after")
+    def _engine(self) -> Propulsion:
+        """power_W is required by a piston or electric engine; the engine keys are refused without one, and
+        fuel_kg without a piston, so that a key that changes nothing is not taken for one that does."""
+        given = [key for key, value in (("power_W", self.power), ("propeller_diameter_m", self.propeller_diameter),
+                                        ("propeller_rpm", self.propeller_rpm), ("fuel_kg", self.fuel))
+                 if value is not None]
+        if self.engine == "thrust_law":
+            if given:
+                raise ValueError(f"{', '.join(given)}: for engine = \"piston\" or \"electric\" (the JSBSim "
+                                 "aircraft's propeller); engine = \"thrust_law\" (the default) flies the thrust law")
+        elif self.power is None:
+            raise ValueError(f"engine = \"{self.engine}\" needs power_W, the shaft power at full throttle [W]")
+        elif self.engine == "electric" and self.fuel is not None:
+            raise ValueError("fuel_kg is a piston engine's fuel: an electric motor burns none")
+        return self
 
     @property
     def thrust_constant(self) -> float:
@@ -253,6 +287,14 @@ class Airframe(_Finite):
     gear: Gear | None = None  # None: no [gear] section, a tricycle placed from the card's geometry
     coefficients: dict[str, float] = {}
     source: str | None = None
+
+    @model_validator(mode="after")
+    def _fuel_in_mass(self) -> Airframe:
+        fuel = self.propulsion.fuel
+        if fuel is not None and not fuel < self.mass.mass:
+            raise ValueError(f"[propulsion] fuel_kg {fuel:g} is not less than [mass] mass_kg {self.mass.mass:g}: "
+                             "mass_kg is the aircraft with its fuel")
+        return self
 
     @field_validator("coefficients", mode="before")
     @classmethod

@@ -8,6 +8,9 @@
     aircraft/<name>/engine/datcomkit_motor.xml     an electric engine (thrust = its throttle x T_ref)
     aircraft/<name>/engine/datcomkit_direct.xml    its direct thruster
 
+(with ``[propulsion] engine = "piston"`` or ``"electric"`` the two engine files are instead a JSBSim
+piston engine or electric motor and a propeller: :mod:`datcomkit.targets.jsbsim_engines`)
+
 ``name`` is ``identifier(model.name).lower()``; load with
 ``jsbsim.FGFDMExec(<root>).load_model("<name>")``.
 
@@ -78,7 +81,13 @@ T_ref is the sea-level static thrust 1/2 rho0 S_p C_p k^2 (rho0 = 1.225 kg/m^3) 
 channel sets the position to (rho / rho0) delta_T^2; the second, -1/2 rho S_p C_p V^2, is an
 ``external_reactions`` force on the thrust line along -x (JSBSim clips a throttle position
 below 0, so the engine cannot carry the law's negative values).  JSBSim's own engine and
-propeller models reproduce neither law and add an RPM state.  ``ground_reactions`` is empty.
+propeller models reproduce neither law and add an RPM state.  ``ground_reactions`` holds the landing gear
+and the structural contact points of :mod:`datcomkit.aero.gear`.
+
+That is the default, ``[propulsion] engine = "thrust_law"``; ``engine = "piston"`` or ``"electric"`` flies
+JSBSim's own engine and a propeller instead (:mod:`datcomkit.targets.jsbsim_engines`: no law channel or force
+then, a piston's fuel inside the mass), whose trim is then not datcomkit's (the aircraft file and the banner
+say so).
 """
 
 from __future__ import annotations
@@ -95,6 +104,7 @@ from ..aero.model import AeroModel, Lookup
 from ..aero.thrust import ThrustModel
 from ..units import FOOT, INCH, POUND_MASS, STANDARD_GRAVITY
 from ..errors import EmitError
+from . import jsbsim_engines
 from .base import banner_lines, comment_text, environment, identifier
 
 FT = FOOT  # m
@@ -390,6 +400,7 @@ def emit_jsbsim(model: AeroModel) -> dict[str, str]:
         "alpha_limits": _alpha_limits(model),
         "eye": eye, "eye_origin": xml_comment(eye_origin), "gear_title": gear_title, "gear_notes": gear_notes,
         **_propulsion(model),
+        "engine": None,  # the thrust law; a piston or electric engine: jsbsim_engines.context
         "tables": tables,
         "sums": _sums(model),
         "transfer": _transfer(model),
@@ -397,13 +408,25 @@ def emit_jsbsim(model: AeroModel) -> dict[str, str]:
         "p": {"alpha": ALPHA, "beta": BETA, "qbar": QBAR, "area": AREA, "span": SPAN, "chord": CHORD,
               "rho": RHO, "speed": SPEED},
     }
+    engine = jsbsim_engines.plan(model)
+    if engine is not None:  # the propeller's thrust, not the law's: no law channel or force, the fuel in the mass
+        context.update(engine=jsbsim_engines.context(engine, number, xml_comment), propeller_law=None,
+                       banner=context["banner"] + jsbsim_engines.banner_notes(engine))
+        if engine.fuel is not None:
+            context["emptywt_lbs"] = number((model.mass.mass - engine.fuel) / LB)
     env = environment()
     files = {
         f"{folder}/{name}.xml": env.get_template("jsbsim/aircraft.xml.j2").render(**context),
         f"{folder}/aero.xml": env.get_template("jsbsim/aero.xml.j2").render(**context),
-        f"{folder}/engine/datcomkit_motor.xml": env.get_template("jsbsim/motor.xml.j2").render(**context),
-        f"{folder}/engine/datcomkit_direct.xml": env.get_template("jsbsim/direct.xml.j2").render(**context),
     }
+    if engine is None:
+        files[f"{folder}/engine/datcomkit_motor.xml"] = env.get_template("jsbsim/motor.xml.j2").render(**context)
+        files[f"{folder}/engine/datcomkit_direct.xml"] = env.get_template("jsbsim/direct.xml.j2").render(**context)
+    else:
+        template = "jsbsim/piston.xml.j2" if engine.kind == "piston" else "jsbsim/electric_motor.xml.j2"
+        files[f"{folder}/engine/{engine.file}.xml"] = env.get_template(template).render(**context)
+        files[f"{folder}/engine/{jsbsim_engines.PROPELLER_FILE}.xml"] = env.get_template(
+            "jsbsim/propeller.xml.j2").render(**context)
     from .flightgear import flightgear_files
     from .scripts import script_files
 

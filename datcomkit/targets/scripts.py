@@ -77,6 +77,7 @@ def script_files(model: AeroModel, name: str, context: dict) -> dict[str, str]:
     number = context["n"]
     g = model.flight.g if model.flight is not None else STANDARD_GRAVITY
     common = {"name": name, "title": context["title"], "banner": context["banner"], "hold": hold, "n": number,
+              "running": model.propulsion.engine == "piston",
               "dt": number(DT), "theta_climb_rad": number(hold["theta_climb"])}
     if model.gear.kind == "none":
         height = CATAPULT_HEIGHT if model.gear.launch == "catapult" else LAUNCH_HEIGHT

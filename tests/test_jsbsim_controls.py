@@ -23,6 +23,7 @@ from tests.test_emit_jsbsim import FT, LBF, run_jsbsim
 pytest.importorskip("jsbsim", reason="the PyPI jsbsim package is not installed")
 
 AIRCRAFT = {"navion": (CORPUS / "Navion" / "Navion.out", SAMPLES / "navion.toml"),
+            "citation": (CORPUS / "Citation" / "Citation.out", SAMPLES.parent / "tests" / "data" / "citation.toml"),
             "transport": (SAMPLES / "own_transport_ft.out", SAMPLES / "own_transport.toml"),
             "trainer": (SAMPLES.parent / "tests" / "data" / "own_trainer_ft" / "own_trainer_ft.out",
                         SAMPLES.parent / "tests" / "data" / "own_trainer_ft" / "own_trainer.toml")}

@@ -32,6 +32,7 @@ GEARED = {
     "navion": (CORPUS / "Navion" / "Navion.out", SAMPLES / "navion.toml"),
     "trainer": (Path(__file__).parent / "data" / "own_trainer_ft" / "own_trainer_ft.out",
                 Path(__file__).parent / "data" / "own_trainer_ft" / "own_trainer.toml"),
+    "citation": (CORPUS / "Citation" / "Citation.out", Path(__file__).parent / "data" / "citation.toml"),
     "navion_piston": (CORPUS / "Navion" / "Navion.out", Path(__file__).parent / "data" / "navion_piston.toml"),
     "trainer_taildragger": (Path(__file__).parent / "data" / "own_trainer_ft" / "own_trainer_ft.out",
                             Path(__file__).parent / "data" / "own_trainer_ft" / "own_trainer_taildragger.toml"),

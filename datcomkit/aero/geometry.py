@@ -189,6 +189,8 @@ class Control(Frozen):
 
     def chord_at(self, station: float) -> float:
         """The control's chord [m] at ``station`` [m along the panel], linear between its ends."""
+        if self.span_out == self.span_in:  # a control of no span: its one chord
+            return self.chord_in
         t = (station - self.span_in) / (self.span_out - self.span_in)
         return self.chord_in + t * (self.chord_out - self.chord_in)
 

@@ -120,9 +120,11 @@ def _ring(surface: Surface, station: float, f0: float, f1: float, count: int, po
     return [(x, -y, z) for x, y, z in ring] if port else ring
 
 
-def _hinge(surface: Surface, control: Control, station: float) -> float:
+def hinge_fraction(surface: Surface, control: Control, station: float) -> float:
     """The chord fraction of ``control``'s hinge line at ``station``."""
-    return 1.0 - control.chord_at(station) / surface.section_at(station).chord
+    chord = surface.section_at(station).chord
+    # A pointed tip (chord 0) or a control wider than its section: the hinge at the leading edge.
+    return max(0.0, 1.0 - control.chord_at(station) / chord) if chord > 0.0 else 0.0
 
 
 def _surface_meshes(surface: Surface, controls: Sequence[Control], meshes: dict[str, _Mesh]) -> None:
@@ -145,9 +147,10 @@ def _surface_meshes(surface: Surface, controls: Sequence[Control], meshes: dict[
             if control is None:
                 own.loft([_ring(surface, s, 0.0, 1.0, CHORDWISE, port) for s in stations])
                 continue
-            own.loft([_ring(surface, s, 0.0, _hinge(surface, control, s), CHORDWISE, port) for s in stations])
+            own.loft([_ring(surface, s, 0.0, hinge_fraction(surface, control, s), CHORDWISE, port) for s in stations])
             meshes.setdefault(control.name, _Mesh()).loft(
-                [_ring(surface, s, _hinge(surface, control, s), 1.0, CONTROL_CHORDWISE, port) for s in stations])
+                [_ring(surface, s, hinge_fraction(surface, control, s), 1.0, CONTROL_CHORDWISE, port)
+                 for s in stations])
 
 
 def _body_mesh(geometry: Geometry) -> _Mesh:

@@ -17,6 +17,7 @@ import math
 
 from ..aero.model import AeroModel
 from ..units import INCH
+from .ac3d import hinge_fraction
 from .base import environment
 
 # The model's control-surface objects: (the FlightGear property, the control whose travel scales it).
@@ -69,10 +70,9 @@ def hinges(geometry) -> list[tuple[str, Point, Point]]:
         surface = geometry.surface(control.surface)
         if surface is None:
             continue
-        inner, outer = (surface.point(section, surface.normal_at(station), 1.0 - control.chord_at(station) /
-                                      section.chord)
-                        for station in (control.span_in, control.span_out)
-                        for section in (surface.section_at(station),))
+        inner, outer = (surface.point(surface.section_at(station), surface.normal_at(station),
+                                      hinge_fraction(surface, control, station))
+                        for station in (control.span_in, control.span_out))
         if control.side == "both":
             out.append((control.name, _port(outer), outer))
         elif control.side == "left":

@@ -154,6 +154,32 @@ import datcomkit.targets.python, datcomkit.targets.c, datcomkit.targets.jsbsim, 
 """
 
 
+# Which model classes a conversion validates (their validators pydantic builds on first use): printed by a child
+# that converts freya.out in-process and looks at every datcomkit model class before and after.
+VALIDATED = """
+import sys
+import pydantic
+import datcomkit.cli
+from datcomkit.convert import convert_one
+def classes():
+    return {(m.__name__, name) for m in list(sys.modules.values()) if getattr(m, "__name__", "").startswith("datcomkit")
+            for name, v in vars(m).items() if isinstance(v, type) and issubclass(v, pydantic.BaseModel)
+            and v.__module__ == m.__name__ and v.__pydantic_complete__}
+before = classes()
+convert_one(sys.argv[1], ["python", "c", "jsbsim", "statespace"], sys.argv[2], {})
+for module, name in sorted(classes() - before):
+    print(module, name)
+"""
+# The modules of OWN_MODULES and, of the classes VALIDATED printed, each one's validator built: pydantic's part of
+# a conversion (class creation and validator building) with none of the conversion's own work.
+WITH_VALIDATORS = OWN_MODULES + """
+import importlib, sys
+for line in sys.argv[1].splitlines():
+    module, name = line.split()
+    getattr(importlib.import_module(module), name).model_rebuild()
+"""
+
+
 def verdict(ratio: float, limit: float) -> str:
     return "ok" if ratio <= limit else "MISSED"
 
@@ -170,12 +196,15 @@ def cold_rows(repeat: int, scratch: Path) -> list[tuple[str, ...]]:
     for name in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS"):
         one_thread.setdefault(name, "1")
     convert = [str(script), "convert", str(FREYA), "-a", str(FREYA_AIRFRAME), "-o", str(scratch / "cold")]
+    validated = subprocess.run([str(python), "-c", VALIDATED, str(FREYA), str(FREYA_AIRFRAME)], env=one_thread,
+                               check=True, capture_output=True, text=True).stdout.strip()
     t = timed_together({
         "click": ([str(python), "-c", "import click"], environment),
         "help": ([str(script), "--help"], environment),
         "import": ([str(python), "-c", "import datcomkit"], environment),
         "floor": ([str(python), "-c", PACKAGES_ONLY], one_thread),
         "modules": ([str(python), "-c", OWN_MODULES], one_thread),
+        "validators": ([str(python), "-c", WITH_VALIDATORS, validated], one_thread),
         "convert": (convert, environment),
     }, repeat, scratch)
     help_ratio, convert_ratio = t["help"] / t["click"], t["convert"] / t["floor"]
@@ -187,6 +216,9 @@ def cold_rows(repeat: int, scratch: Path) -> list[tuple[str, ...]]:
             row("the packages alone (floor)", f"{t['floor']:.3f}", "s", note=PACKAGES),
             row("datcomkit's modules of convert imported", f"{t['modules']:.3f}", "s",
                 note=f"nothing run: {t['modules'] / t['floor']:.2f}x the floor, the rest of convert is its work"),
+            row("  and the validators a conversion builds", f"{t['validators']:.3f}", "s",
+                note=f"{len(validated.splitlines())} models' validators built: {t['validators'] / t['floor']:.2f}x the "
+                     "floor, pydantic's part of a conversion with none of its work"),
             row("cold convert freya.out, all targets", f"{t['convert']:.3f}", "s",
                 note="the output folder of the previous run replaced"),
             row("cold convert / the packages alone", f"{convert_ratio:.2f}", "x", "<= 1.3",

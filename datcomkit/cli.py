@@ -21,6 +21,8 @@ Messages speak the command line's language: an option, never a Python keyword
 
 from __future__ import annotations
 
+import atexit
+import gc
 import math
 import os
 import sys
@@ -69,6 +71,11 @@ def main(ctx: click.Context, debug: bool) -> None:
     ctx.obj = {"debug": debug}
     for name, value in BLAS_THREADS.items():  # before any command imports numpy (see BLAS_THREADS)
         os.environ.setdefault(name, value)
+    # The interpreter's teardown runs the cyclic collector over every object the command made (~500,000 for a
+    # conversion: ~0.1-0.2 s of a 0.6 s command) to free memory the process returns at its exit anyway; frozen
+    # at exit, those objects are freed by reference counting alone.  The command line's own choice, at its end.
+    atexit.unregister(gc.freeze)
+    atexit.register(gc.freeze)
 
 
 def _parse_cases(ctx: click.Context, param: click.Parameter, values: tuple[str, ...]) -> dict[str, int]:

@@ -144,11 +144,11 @@ def geometry_image(path: str, kind: str, *, dpi: int = 100) -> tuple[bytes, list
     """The three-view PNG of the card (``kind`` "card") or of an output's echoed card (``kind`` "out") at
     ``path``, and the lines to print: what is marked and the geometry's notes.  The neutral point of an
     output comes from :func:`datcomkit.stability` (its compiled model at the trim, no airframe file); a card
-    has none.  DatcomError when the file cannot be read; ImportError without matplotlib."""
+    has none.  DatcomError when the file cannot be read or holds nothing to draw; ImportError without matplotlib."""
     from pathlib import Path
 
     from . import read_card, read_out
-    from .errors import DatcomError
+    from .errors import DatcomError, EmitError
 
     lines: list[str] = []
     marks: dict[str, tuple[float, float]] = {}
@@ -159,6 +159,10 @@ def geometry_image(path: str, kind: str, *, dpi: int = 100) -> tuple[bytes, list
     else:
         cases = read_out(path).effective()
         geometry = card_geometry(cases)
+    if geometry.body is None and not geometry.surfaces:
+        raise EmitError("nothing to draw: the card describes no body and no lifting surface "
+                        f"({'; '.join(geometry.notes)})", file=path)
+    if kind != "card":
         from . import stability
 
         try:

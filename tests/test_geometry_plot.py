@@ -60,3 +60,12 @@ def test_the_command_refuses_sweep_options_with_geometry(tmp_path):
     result = CliRunner().invoke(main, ["plot", "--geometry", str(SAMPLES / "freya.dcm"), "--against", "X",
                                        "-o", str(tmp_path)])
     assert result.exit_code != 0 and "--geometry" in result.output
+
+
+def test_a_card_with_nothing_to_draw_is_refused_with_what_it_lacks(tmp_path):
+    card = tmp_path / "flight_only.dcm"
+    card.write_text(" $FLTCON NMACH=1.0, MACH(1)=0.2$\nNEXT CASE\n")
+    result = CliRunner().invoke(main, ["plot", "--geometry", str(card), "-o", str(tmp_path / "plots")])
+    assert result.exit_code == 1
+    assert "nothing to draw" in result.output and "no $BODY" in result.output and "no $WGPLNF" in result.output
+    assert not (tmp_path / "plots" / "flight_only_geometry.png").exists()

@@ -269,17 +269,17 @@ def _map(function, work: list[tuple], jobs: int) -> list:
 
     with contextlib.ExitStack() as stack:
         pool = None
-        if jobs > 1 and len(work) > 1:
-            import multiprocessing
+        try:  # from the pool's start: a Ctrl-C while it starts its workers terminates them too
+            if jobs > 1 and len(work) > 1:
+                import multiprocessing
 
-            pool = multiprocessing.Pool(processes=jobs, initializer=_ignore_interrupts)
-            results = pool.imap(_apply, [(function, item) for item in work])
-        else:
-            results = (function(*item) for item in work)
-        if sys.stderr.isatty() and len(work) > 1:
-            results = stack.enter_context(click.progressbar(results, length=len(work), label="converting",
-                                                            file=sys.stderr))
-        try:
+                pool = multiprocessing.Pool(processes=jobs, initializer=_ignore_interrupts)
+                results = pool.imap(_apply, [(function, item) for item in work])
+            else:
+                results = (function(*item) for item in work)
+            if sys.stderr.isatty() and len(work) > 1:
+                results = stack.enter_context(click.progressbar(results, length=len(work), label="converting",
+                                                                file=sys.stderr))
             gathered = list(results)
         except BaseException:
             if pool is not None:

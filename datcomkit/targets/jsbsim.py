@@ -9,7 +9,14 @@
     aircraft/<name>/engine/datcomkit_direct.xml    its direct thruster
 
 (with ``[propulsion] engine = "piston"`` or ``"electric"`` the two engine files are instead a JSBSim
-piston engine or electric motor and a propeller: :mod:`datcomkit.targets.jsbsim_engines`)
+piston engine or electric motor and a propeller: :mod:`datcomkit.targets.jsbsim_engines`), and beside them::
+
+    aircraft/<name>/takeoff_init.xml | launch_init.xml   the script's initialization (:mod:`.scripts`)
+    scripts/<name>_takeoff.xml | _launch.xml            a take-off run, or a launch (``[gear] type = "none"``)
+    aircraft/<name>/<name>-set.xml                      FlightGear's aircraft file (:mod:`.flightgear`)
+    aircraft/<name>/Models/<name>.xml, <name>.ac        its 3-D model (:mod:`.ac3d`) and animations
+
+(the scripts need an elevator and contact points; the ``.ac`` model the card's geometry).
 
 ``name`` is ``identifier(model.name).lower()``; load with
 ``jsbsim.FGFDMExec(<root>).load_model("<name>")``.

@@ -108,6 +108,9 @@ def gear_layout(geometry, gear: Gear | None, mass: float, g: float, cg: tuple[fl
     if ground is None:
         ground = outline.lowest - outline.clearance
         notes.append(f"ground line: {outline.clearance:.3f} m below the airframe's lowest point (z {ground:.3f} m)")
+    if not zcg - ground > 0.0:  # before any wheel is placed from the CG's height
+        raise CompileError(f"the ground line (z {ground:.3f} m) must be below the CG (z {zcg:.3f} m): give "
+                           "ground_z_m in the airframe file's [gear]")
     if gear.kind == "tricycle":
         for _ in range(3):  # the main wheels move aft as the ground goes down, which the tail then needs
             main_x = gear.main_x if gear.main_x is not None else xcg + (zcg - ground) * math.tan(TIP_BACK)

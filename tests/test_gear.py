@@ -124,3 +124,15 @@ def test_no_body_no_places_is_an_error_that_says_what_to_give():
 
     with pytest.raises(CompileError, match="give main_x_m, ground_z_m and nose_x_m"):
         gear_layout(Bare(), Gear(), 1.0, G, (0.0, 0.0))
+
+
+def test_a_cg_below_the_body_is_refused_before_any_wheel_is_placed():
+    """SenecaII's card puts its body 0.6 m above its ZCG = 0: no ground line can lie under the body and the CG."""
+    class Body:
+        x, radius, z_center = (0.0, 4.0, 8.0), (0.0, 0.6, 0.0), (1.2, 1.2, 1.2)
+
+    class Geometry:
+        body, surfaces = Body(), ()
+
+    with pytest.raises(CompileError, match=r"the ground line \(z [0-9.]+ m\) must be below the CG \(z 0.000 m\)"):
+        gear_layout(Geometry(), Gear(), 1000.0, G, (3.0, 0.0))

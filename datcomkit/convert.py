@@ -197,9 +197,10 @@ def summary(model) -> list[str]:
         how = "the airframe file's [gear]" if given else "placed from the card's geometry"
         kind = (f"none ({model.gear.launch} launch)" if model.gear.kind == "none" else f"{model.gear.kind}, {how}")
         lines.append(f"  gear (JSBSim): {kind}" + (f"; {'; '.join(model.gear.notes)}" if model.gear.notes else ""))
-    from .targets.jsbsim_engines import summary_lines
+    if model.propulsion.engine != "thrust_law":  # a JSBSim engine: its trim is not datcomkit's
+        from .targets.jsbsim_engines import summary_lines
 
-    lines += [f"  {line}" for line in summary_lines(model)]  # a JSBSim engine: its trim is not datcomkit's
+        lines += [f"  {line}" for line in summary_lines(model)]
     return lines
 
 

@@ -111,7 +111,6 @@ from ..aero.model import AeroModel, Lookup
 from ..aero.thrust import ThrustModel
 from ..units import FOOT, INCH, POUND_MASS, STANDARD_GRAVITY
 from ..errors import EmitError
-from . import jsbsim_engines
 from .base import banner_lines, comment_text, environment, identifier
 
 FT = FOOT  # m
@@ -415,7 +414,11 @@ def emit_jsbsim(model: AeroModel) -> dict[str, str]:
         "p": {"alpha": ALPHA, "beta": BETA, "qbar": QBAR, "area": AREA, "span": SPAN, "chord": CHORD,
               "rho": RHO, "speed": SPEED},
     }
-    engine = jsbsim_engines.plan(model)
+    engine = None
+    if model.propulsion.engine != "thrust_law":  # the engines' module only for an engine of JSBSim's own
+        from . import jsbsim_engines
+
+        engine = jsbsim_engines.plan(model)
     if engine is not None:  # the propeller's thrust, not the law's: no law channel or force, the fuel in the mass
         context.update(engine=jsbsim_engines.context(engine, number, xml_comment), propeller_law=None,
                        banner=context["banner"] + jsbsim_engines.banner_notes(engine))

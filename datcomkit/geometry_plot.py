@@ -153,12 +153,11 @@ def geometry_image(path: str, kind: str, *, dpi: int = 100) -> tuple[bytes, list
     lines: list[str] = []
     marks: dict[str, tuple[float, float]] = {}
     if kind == "card":
-        cases = read_card(path).effective()
         lines.append("no neutral point: a card has no aerodynamic results (give the run's .out)")
-        geometry = card_geometry(cases)
+        geometry = card_geometry(read_card(path).effective())
     else:
-        cases = read_out(path).effective()
-        geometry = card_geometry(cases)
+        output = read_out(path)
+        geometry = card_geometry(output.effective())
     if geometry.body is None and not geometry.surfaces:
         raise EmitError("nothing to draw: the card describes no body and no lifting surface "
                         f"({'; '.join(geometry.notes)})", file=path)
@@ -166,7 +165,7 @@ def geometry_image(path: str, kind: str, *, dpi: int = 100) -> tuple[bytes, list
         from . import stability
 
         try:
-            result = stability(path)
+            result = stability(output)  # the output read above: not read and parsed again
         except DatcomError as error:
             lines.append(f"no neutral point: {error}")
         else:

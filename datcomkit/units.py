@@ -25,6 +25,7 @@ POUND_MASS = 0.45359237  # kg, exact
 STANDARD_GRAVITY = 9.80665  # m/s^2, exact (defines the pound-force and the slug)
 POUND_FORCE = 4.4482216152605  # N, exact (lbf = 0.45359237 kg x 9.80665 m/s^2)
 RANKINE = 5.0 / 9.0  # K per degree Rankine
+KNOT = 1852.0 / 3600.0  # m/s, exact (the international nautical mile per hour)
 
 
 class LengthUnit(str, Enum):

@@ -39,6 +39,7 @@ from ..units import STANDARD_GRAVITY
 
 SEA_LEVEL_TEMPERATURE = 288.15  # K
 SEA_LEVEL_PRESSURE = 101325.0  # Pa
+SEA_LEVEL_DENSITY = 1.225  # kg/m^3, as the standard tabulates it (density(0.0) to 4 digits): where engines are rated
 GRAVITY = STANDARD_GRAVITY  # m/s^2, g0
 EARTH_RADIUS = 6356766.0  # m, r0 of the geopotential height
 UNIVERSAL_GAS_CONSTANT = 8.31432  # J/(mol K), R* as the 1976 standard defines it

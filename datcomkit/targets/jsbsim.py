@@ -109,7 +109,8 @@ from ..aero import buildup
 from ..aero.buildup import COEFFICIENTS
 from ..aero.model import AeroModel, Lookup
 from ..aero.thrust import ThrustModel
-from ..units import FOOT, INCH, POUND_MASS, STANDARD_GRAVITY
+from ..derive.atmosphere import SEA_LEVEL_DENSITY  # the propeller law's reference thrust is its static thrust there
+from ..units import FOOT, INCH, KNOT, POUND_MASS, STANDARD_GRAVITY
 from ..errors import EmitError
 from .base import banner_lines, comment_text, environment, identifier
 
@@ -255,7 +256,6 @@ def _transfer(model: AeroModel) -> list[tuple[str, list[tuple[str, str, str | No
             ("Cn", [("CY", number(dx / model.b), "cos"), ("CY", number(dz / model.b), "sin")])]
 
 
-SEA_LEVEL_DENSITY = 1.225  # kg/m^3: the propeller law's reference thrust is its static thrust here
 
 
 def _propulsion(model: AeroModel) -> dict:
@@ -356,8 +356,6 @@ def _pitch_hold(model: AeroModel) -> dict | None:
             "omega": OMEGA, "zeta": ZETA,
             "v_rotate_kts": f"{numbers['v_rotate'] / KNOT:.1f}", "theta_cmd": number(numbers["theta_climb"])}
 
-
-KNOT = 1852.0 / 3600.0  # m/s
 
 
 def emit_jsbsim(model: AeroModel) -> dict[str, str]:

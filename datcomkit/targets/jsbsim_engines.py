@@ -85,12 +85,12 @@ import textwrap
 from dataclasses import dataclass
 
 from ..aero.model import AeroModel
+from ..derive.atmosphere import SEA_LEVEL_DENSITY  # the design point's air
 from ..errors import EmitError
 from ..units import FOOT, INCH, POUND_MASS, STANDARD_GRAVITY
 from .base import comment_text
 
 HP = 745.7  # W, JSBSim's hptowatts
-SEA_LEVEL_DENSITY = 1.225  # kg/m^3: the design point's air
 SOUND_SPEED_SEA_LEVEL = 340.294  # m/s, U.S. Standard Atmosphere 1976
 RAYMER_DIAMETER = 22.0 * INCH  # m per hp^(1/4): Raymer's two-blade propeller
 TIP_SPEED_LIMIT = 950.0 * FOOT  # m/s: Raymer's metal-propeller tip speed (290 m/s)

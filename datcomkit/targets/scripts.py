@@ -17,7 +17,7 @@ from __future__ import annotations
 import math
 
 from ..aero.model import AeroModel
-from ..units import FOOT, STANDARD_GRAVITY
+from ..units import FOOT, KNOT, STANDARD_GRAVITY
 from .base import environment
 from .takeoff import level_alpha
 
@@ -29,7 +29,6 @@ CATAPULT_HEIGHT = 3.0  # m
 MAX_LAUNCH_ATTITUDE = math.radians(12.0)
 CLIMBED = 10.0  # m above the launch height: the launch script's "Climbing" notice
 DT = 1.0 / 120.0  # s: JSBSim's default rate
-KNOT = 1852.0 / 3600.0  # m/s
 
 
 def ground_start(model: AeroModel) -> tuple[float, float]:

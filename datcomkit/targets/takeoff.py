@@ -24,9 +24,9 @@ from __future__ import annotations
 import math
 
 from ..aero.model import AeroModel, Controls, State
+from ..derive.atmosphere import SEA_LEVEL_DENSITY
 from ..errors import EmitError
 
-RHO0 = 1.225  # kg/m^3
 ROTATION_FACTOR = 1.15
 CLIMB_ATTITUDE = math.radians(8.0)
 OMEGA = 2.0  # rad/s
@@ -50,16 +50,17 @@ def _lift(model: AeroModel, alpha: float, mach: float) -> float:
 
 
 def level_alpha(model: AeroModel, speed: float, g: float) -> float:
-    """The alpha [rad] of level flight at ``speed`` [m/s] at sea level (CL = W / (qbar S)), found between the
-    model's alpha breakpoints; the one of largest CL when none lifts the weight."""
+    """The alpha [rad] of level flight at ``speed`` [m/s] at sea level (CL = W / (qbar S): the trim's
+    :func:`~datcomkit.derive.trim.level_flight_alpha`); the one of largest CL when none lifts the weight."""
+    from ..derive.trim import level_flight_alpha
+
     mach = min(model.machs) if model.machs else 0.1
-    needed = model.mass.mass * g / (0.5 * RHO0 * speed ** 2 * model.S)
+    needed = model.mass.mass * g / (0.5 * SEA_LEVEL_DENSITY * speed ** 2 * model.S)
+    found = level_flight_alpha(model, mach, speed, needed)
+    if found is not None:
+        return found
     alphas = _alphas(model)
-    lifts = [_lift(model, a, mach) for a in alphas]
-    for (a0, c0), (a1, c1) in zip(zip(alphas, lifts), zip(alphas[1:], lifts[1:])):
-        if c0 <= needed <= c1 and c1 > c0:
-            return a0 + (needed - c0) * (a1 - a0) / (c1 - c0)
-    return alphas[max(range(len(alphas)), key=lifts.__getitem__)]
+    return max(alphas, key=lambda alpha: _lift(model, alpha, mach))
 
 
 def plan(model: AeroModel, g: float) -> dict[str, float]:
@@ -69,10 +70,10 @@ def plan(model: AeroModel, g: float) -> dict[str, float]:
     if not cl_max > 0.0:
         raise EmitError("no take-off speeds: the model's CL is nowhere positive over its alpha breakpoints")
     weight = model.mass.mass * g
-    v_stall = math.sqrt(2.0 * weight / (RHO0 * model.S * cl_max))
+    v_stall = math.sqrt(2.0 * weight / (SEA_LEVEL_DENSITY * model.S * cl_max))
     v_rotate = ROTATION_FACTOR * v_stall
     state = State(V=v_rotate, mach=mach)
-    qbar = 0.5 * RHO0 * v_rotate ** 2 * model.S
+    qbar = 0.5 * SEA_LEVEL_DENSITY * v_rotate ** 2 * model.S
     cm_de = _slope(model, state, "Cm", "delta_e")
     cm_a = (_moment(model, state, "Cm", STEP) - _moment(model, state, "Cm", -STEP)) / (2.0 * STEP)
     travel = max(abs(x) for x in model.travel("delta_e"))

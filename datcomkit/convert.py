@@ -193,8 +193,7 @@ def summary(model) -> list[str]:
     elif model.flight is None:
         lines.append(f"  trim: none ({model.flight_note})")
     if model.gear is not None:
-        given = model.airframe_source is not None and not any("wheels at" in note for note in model.gear.notes)
-        how = "the airframe file's [gear]" if given else "placed from the card's geometry"
+        how = "placed from the card's geometry" if model.gear.placed else "the airframe file's [gear]"
         kind = (f"none ({model.gear.launch} launch)" if model.gear.kind == "none" else f"{model.gear.kind}, {how}")
         lines.append(f"  gear (JSBSim): {kind}" + (f"; {'; '.join(model.gear.notes)}" if model.gear.notes else ""))
     if model.propulsion.engine != "thrust_law":  # a JSBSim engine: its trim is not datcomkit's

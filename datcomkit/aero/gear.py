@@ -78,6 +78,7 @@ class GearLayout(Frozen):
     ground_z: float
     launch: Literal["hand", "catapult"] | None = None
     launch_speed: float | None = None  # m/s; None: the trim airspeed
+    placed: bool = False  # a wheel's place or the ground line taken from the rule (not all given in [gear])
     notes: tuple[str, ...] = ()
 
     @property
@@ -146,14 +147,16 @@ def gear_layout(geometry, gear: Gear | None, mass: float, g: float, cg: tuple[fl
             ground = lowered
         if gear.ground_z is None and ground < outline.lowest - outline.clearance - 1e-9:
             notes.append(f"ground line lowered to z {ground:.3f} m: the tail cone clears the three-point line")
+        if gear.main_x is None:
+            notes.append(f"main wheels at x {main_x:.3f} m: {math.degrees(TIP_BACK):g} deg ahead of the CG")
+        if gear.tail_x is None:
+            notes.append(f"tail wheel at x {other_x:.3f} m: {TAIL_FRACTION:.0%} of the body's length aft of its nose")
         if not main_x < xcg < other_x:
             raise CompileError(f"the CG (x {xcg:.3f} m) must lie between the main wheels (x {main_x:.3f} m) and the "
                                f"tail wheel (x {other_x:.3f} m): move them in the airframe file's [gear]")
         other_z = ground + (other_x - main_x) * math.tan(THREE_POINT)  # the tail wheel is higher: three-point attitude
         notes.append(f"taildragger: sits {math.degrees(THREE_POINT):g} deg nose up on its three wheels")
-    height = zcg - ground
-    if not height > 0.0:
-        raise CompileError(f"the ground line (z {ground:.3f} m) must be below the CG (z {zcg:.3f} m)")
+    height = zcg - ground  # positive: checked above, and the ground only goes lower since
     # The share of the weight on the nose or tail wheel: the moment balance about the CG, with the lever arms
     # along the ground at the attitude the aircraft rests at (level, or the three-point attitude).
     rest = 0.0 if gear.kind == "tricycle" else THREE_POINT
@@ -161,6 +164,9 @@ def gear_layout(geometry, gear: Gear | None, mass: float, g: float, cg: tuple[fl
     arm_other = (other_x - xcg) * math.cos(rest) + (other_z - zcg) * math.sin(rest)
     share = abs(arm_main) / abs(arm_main - arm_other)
     half_track = gear.main_y if gear.main_y is not None else _half_track(outline, xcg, other_x, main_x, height)
+    if gear.main_y is None:
+        notes.append(f"main wheels {half_track:.3f} m either side: a turnover angle of at most "
+                     f"{math.degrees(TURNOVER):g} deg, outside the body")
     compression = gear.static_compression if gear.static_compression is not None else COMPRESSION_FRACTION * height
     if gear.static_compression is None:
         notes.append(f"legs compress {compression:.3f} m at rest ({COMPRESSION_FRACTION:.0%} of the CG's height)")
@@ -176,8 +182,9 @@ def gear_layout(geometry, gear: Gear | None, mass: float, g: float, cg: tuple[fl
                                 static_friction=0.8, dynamic_friction=0.5, rolling_friction=0.02,
                                 brake="NONE" if group == first else group, steer=STEER if group == first else 0.0,
                                 load=load))
+    given = (gear.main_x, gear.main_y, gear.ground_z, gear.nose_x if gear.kind == "tricycle" else gear.tail_x)
     return GearLayout(kind=gear.kind, contacts=tuple(contacts) + _structure(outline, weight, g, gear.damping_ratio),
-                      ground_z=ground, notes=tuple(notes))
+                      ground_z=ground, notes=tuple(notes), placed=any(value is None for value in given))
 
 
 def _half_track(outline: _Outline, xcg: float, other_x: float, main_x: float, height: float) -> float:

@@ -16,9 +16,9 @@ from __future__ import annotations
 import math
 
 from ..aero.model import AeroModel
-from ..units import INCH
 from .ac3d import hinge_fraction
 from .base import environment
+from .jsbsim import eye_point
 
 # The model's control-surface objects: (the FlightGear property, the control whose travel scales it).
 SURFACES = {"Elevator": ("surface-positions/elevator-pos-norm", "delta_e"),
@@ -32,8 +32,9 @@ def flightgear_files(model: AeroModel, name: str, context: dict) -> dict[str, st
     """``{relative path: text}`` of the -set.xml and, when the model has the card's geometry, the 3-D model."""
     env = environment()
     folder = f"aircraft/{name}"
-    eye = context["eye"]  # inches, structural frame
-    view = {"x": float(eye["y"]) * INCH, "y": float(eye["z"]) * INCH, "z": float(eye["x"]) * INCH}
+    eye, _ = eye_point(model)
+    x, z = eye if eye is not None else (0.0, 0.0)
+    view = {"x": 0.0, "y": z, "z": x}  # the eye in the plane of symmetry
     animations = []
     files = {}
     if model.geometry is not None:

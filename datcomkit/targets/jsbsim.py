@@ -281,10 +281,11 @@ def _propulsion(model: AeroModel) -> dict:
             "thrust_reference_lbf": number(reference / LBF)}
 
 
-def _inches(point: tuple[float, float] | None) -> dict[str, str]:
-    """A point of DATCOM's axes [m] (x aft, z up) in JSBSim's structural frame [in]; the origin for None."""
+def _inches(point: tuple[float, float] | None, y: float = 0.0) -> dict[str, str]:
+    """A point of DATCOM's axes [m] (x aft, z up; ``y`` to starboard) in JSBSim's structural frame [in]; the
+    origin for None."""
     x, z = point if point is not None else (0.0, 0.0)
-    return {"x": number(x / INCH), "y": "0.0", "z": number(z / INCH)}
+    return {"x": number(x / INCH), "y": number(y / INCH) if y else "0.0", "z": number(z / INCH)}
 
 
 LBF_PER_FT = LBF / FT  # N/m in one lbf/ft (springs; dampers likewise in lbf s/ft)
@@ -299,7 +300,7 @@ def _contacts(model: AeroModel) -> list[dict]:
     for c in gear.contacts:
         what = (f"static load {c.load:.6g} N, spring {c.spring:.6g} N/m, damper {c.damping:.6g} N s/m"
                 if c.kind == "BOGEY" else "structure: a crash is a contact")
-        out.append({"name": c.name, "kind": c.kind, **_inches((c.x, c.z)), "y": number(c.y / INCH),
+        out.append({"name": c.name, "kind": c.kind, **_inches((c.x, c.z), c.y),
                     "static_friction": number(c.static_friction), "dynamic_friction": number(c.dynamic_friction),
                     "rolling_friction": number(c.rolling_friction), "spring": number(c.spring / LBF_PER_FT),
                     "damping": number(c.damping / LBF_PER_FT), "brake": c.brake,
@@ -320,17 +321,18 @@ def _gear_title(model: AeroModel) -> tuple[str, list[str]]:
     return xml_comment(title), [xml_comment(note) for note in gear.notes]
 
 
-def _eye(model: AeroModel) -> tuple[dict[str, str], str]:
-    """The pilot's eye point (JSBSim's EYEPOINT) and where it came from."""
+def eye_point(model: AeroModel) -> tuple[tuple[float, float] | None, str]:
+    """The pilot's eye point (x, z) [m, DATCOM's axes; None: the origin] (JSBSim's EYEPOINT, FlightGear's view)
+    and where it came from."""
     body = model.geometry.body if model.geometry is not None else None
     if body is None or len(body.x) < 2:
         cg = model.cg if model.cg is not None else model.moment_reference
-        return _inches(cg), "EYEPOINT at the CG: the card has no body to seat a pilot in"
+        return cg, "EYEPOINT at the CG: the card has no body to seat a pilot in"
     x = body.x[0] + EYE_FRACTION * (body.x[-1] - body.x[0])
     radius = float(np.interp(x, body.x, body.radius))
     z = float(np.interp(x, body.x, body.z_center)) + 0.5 * radius
-    return _inches((x, z)), (f"EYEPOINT an estimate: {EYE_FRACTION:.0%} of the body's length aft of its nose, "
-                             "half its radius above its axis")
+    return (x, z), (f"EYEPOINT an estimate: {EYE_FRACTION:.0%} of the body's length aft of its nose, "
+                    "half its radius above its axis")
 
 
 EYE_FRACTION = 0.15
@@ -369,7 +371,7 @@ def emit_jsbsim(model: AeroModel) -> dict[str, str]:
             raise EmitError(f"{what} = {value!r}: JSBSim needs a positive, finite value")
     weight_lbf = model.mass.mass / LB  # lbs mass; JSBSim's weight in lbf at standard gravity
     pitch_hold = _pitch_hold(model)
-    eye, eye_origin = _eye(model)
+    eye, eye_origin = eye_point(model)
     gear_title, gear_notes = _gear_title(model)
     aerorp = model.moment_reference
     cg = model.cg if model.cg is not None else aerorp
@@ -402,7 +404,7 @@ def emit_jsbsim(model: AeroModel) -> dict[str, str]:
         "contacts": _contacts(model),
         "pitch_hold": pitch_hold,
         "alpha_limits": _alpha_limits(model),
-        "eye": eye, "eye_origin": xml_comment(eye_origin), "gear_title": gear_title, "gear_notes": gear_notes,
+        "eye": _inches(eye), "eye_origin": xml_comment(eye_origin), "gear_title": gear_title, "gear_notes": gear_notes,
         **_propulsion(model),
         "engine": None,  # the thrust law; a piston or electric engine: jsbsim_engines.context
         "tables": tables,

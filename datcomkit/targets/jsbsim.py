@@ -345,7 +345,8 @@ def _wing_incidence(model: AeroModel) -> str | None:
 
 
 def _pitch_hold(model: AeroModel) -> dict | None:
-    """The scripts' pitch hold (:mod:`.takeoff`), None when the model has no elevator to hold with."""
+    """The scripts' pitch hold as the aircraft file writes it, with the take-off plan's numbers under ``plan``
+    (:func:`.takeoff.plan`, SI); None when the model has no elevator to hold with."""
     from .takeoff import OMEGA, ZETA, plan
 
     g = model.flight.g if model.flight is not None else G0
@@ -354,7 +355,7 @@ def _pitch_hold(model: AeroModel) -> dict | None:
     except EmitError:
         return None
     leveller = {"k_phi": number(numbers["k_phi"]), "k_p": number(numbers["k_p"])} if "k_phi" in numbers else {}
-    return {**numbers, **leveller, "k_theta": number(numbers["k_theta"]), "k_q": number(numbers["k_q"]),
+    return {"plan": numbers, **leveller, "k_theta": number(numbers["k_theta"]), "k_q": number(numbers["k_q"]),
             "omega": OMEGA, "zeta": ZETA,
             "v_rotate_kts": f"{numbers['v_rotate'] / KNOT:.1f}", "theta_cmd": number(numbers["theta_climb"])}
 

@@ -77,10 +77,11 @@ def script_files(model: AeroModel, name: str, context: dict) -> dict[str, str]:
     g = model.flight.g if model.flight is not None else STANDARD_GRAVITY
     common = {"name": name, "title": context["title"], "banner": context["banner"], "hold": hold, "n": number,
               "running": model.propulsion.engine == "piston",
-              "dt": number(DT), "theta_climb_rad": number(hold["theta_climb"])}
+              "dt": number(DT), "theta_climb_rad": number(hold["plan"]["theta_climb"])}
     if model.gear.kind == "none":
         height = CATAPULT_HEIGHT if model.gear.launch == "catapult" else LAUNCH_HEIGHT
-        speed = model.gear.launch_speed or (model.flight.airspeed if model.flight is not None else hold["v_rotate"])
+        trim_speed = model.flight.airspeed if model.flight is not None else hold["plan"]["v_rotate"]
+        speed = model.gear.launch_speed or trim_speed
         throttle, theta, how = launch_climb(model, speed, g)
         common.update(theta_climb_rad=number(theta))
         values = {**common, "kind": "launch", "end": number(LAUNCH_END), "launch": model.gear.launch,
@@ -92,7 +93,8 @@ def script_files(model: AeroModel, name: str, context: dict) -> dict[str, str]:
         height, theta = ground_start(model)
         values = {**common, "kind": "takeoff", "end": number(TAKEOFF_END), "settle": number(SETTLE),
                   "height_ft": number(height / FOOT), "theta_deg": number(math.degrees(theta)),
-                  "v_rotate_kts": number(hold["v_rotate"] / KNOT), "v_stall_kts": number(hold["v_stall"] / KNOT)}
+                  "v_rotate_kts": number(hold["plan"]["v_rotate"] / KNOT),
+                  "v_stall_kts": number(hold["plan"]["v_stall"] / KNOT)}
     kind = values["kind"]
     return {f"aircraft/{name}/{kind}_init.xml": env.get_template("jsbsim/init.xml.j2").render(**values),
             f"scripts/{name}_{kind}.xml": env.get_template("jsbsim/script.xml.j2").render(**values)}

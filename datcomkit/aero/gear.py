@@ -33,7 +33,10 @@ stiff (1 cm under the whole weight) and damped, so that a crash is a contact and
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass
 from typing import Literal
+
+import numpy as np
 
 from ..base import Frozen
 from ..derive.airframe import Gear
@@ -203,23 +206,25 @@ def _structure(outline: _Outline, weight: float, g: float, damping_ratio: float)
                  for name, (x, y, z) in outline.hard_points.items())
 
 
+@dataclass(frozen=True)
 class _Outline:
     """What the placement needs of the geometry: the body's nose, length, underside and radius, the lowest point,
     the hard points (nose, tail, wing tips, fin top) and the clearance kept under the lowest point."""
 
-    def __init__(self, nose: float, length: float, underside: list[tuple[float, float]],
-                 radii: list[tuple[float, float]], lowest: float, hard_points: dict[str, tuple[float, float, float]],
-                 clearance: float) -> None:
-        self.nose, self.length, self.underside, self.radii = nose, length, underside, radii
-        self.lowest, self.hard_points, self.clearance = lowest, hard_points, clearance
+    nose: float
+    length: float
+    underside: list[tuple[float, float]]
+    radii: list[tuple[float, float]]
+    lowest: float
+    hard_points: dict[str, tuple[float, float, float]]
+    clearance: float
 
     def radius_at(self, x: float) -> float:
+        """The body's half-width [m] at ``x``, linear between its stations, 0 off the body."""
         if not self.radii:
             return 0.0
-        for (x0, r0), (x1, r1) in zip(self.radii, self.radii[1:]):
-            if x0 <= x <= x1:
-                return r0 + (r1 - r0) * (x - x0) / (x1 - x0) if x1 > x0 else max(r0, r1)
-        return 0.0
+        xs, rs = zip(*self.radii)
+        return float(np.interp(x, xs, rs, left=0.0, right=0.0))
 
     @classmethod
     def of(cls, geometry, cg: tuple[float, float]) -> _Outline:

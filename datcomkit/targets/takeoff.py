@@ -38,11 +38,13 @@ NOMINAL_ALPHAS = tuple(math.radians(a) for a in range(-5, 16))  # rad: a model w
 
 
 def _alphas(model: AeroModel) -> tuple[float, ...]:
-    """The model's alpha breakpoints [rad]; -5..15 deg by 1 deg for a model of constant slopes (no stall in it:
-    its CL at 15 deg is then taken as CL_max)."""
-    found = sorted({x for lookup in model.terms.values() for axis, xs in zip(lookup.axes, lookup.breakpoints)
-                    if axis == "alpha" for x in xs})
-    return tuple(found) if len(found) > 1 else NOMINAL_ALPHAS
+    """The alpha breakpoints [rad] of the model's lift (the trim's :func:`~datcomkit.derive.trim.lift_alphas`: CL is
+    linear between them); -5..15 deg by 1 deg for a lift of constant slopes (no stall in it: its CL at 15 deg is
+    then taken as CL_max)."""
+    from ..derive.trim import SEARCH, lift_alphas
+
+    found = lift_alphas(model)
+    return NOMINAL_ALPHAS if found == list(SEARCH) else tuple(found)
 
 
 def _lift(model: AeroModel, alpha: float, mach: float) -> float:

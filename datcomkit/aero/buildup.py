@@ -35,6 +35,7 @@ and C targets repeat the reference to the last bit.
 
 from __future__ import annotations
 
+import functools
 from collections.abc import Iterable
 from dataclasses import dataclass
 
@@ -118,7 +119,13 @@ def active(present: Iterable[str]) -> tuple[Term, ...]:
     Per slot the first form with a term present; the other forms' terms (DATCOM's printed CLa
     beside its CL table, say) stay in the model for the linear models but are not summed.
     """
-    have = set(present)
+    return _active(frozenset(present))
+
+
+@functools.lru_cache(maxsize=256)
+def _active(have: frozenset[str]) -> tuple[Term, ...]:
+    # Cached: a model's coefficients are evaluated hundreds of times (its trim, Jacobian and
+    # emitted tables), each asking for its build-up, which depends on the names alone.
     chosen: dict[str, int] = {}
     for term in BUILD_UP:
         if term.name in have and term.slot not in chosen:

@@ -126,15 +126,16 @@ def assemble(card: Card, varies: Sequence[Vary], results: Sequence[PointResult],
                                          "cases": np.asarray(vary.cases, dtype=np.int32)})
     dims = [v.name for v in varies]
     codes = np.asarray([STATUSES.index(r.result.status) for r in results], dtype=np.int8).reshape(shape)
-    dataset["status"] = (dims, codes, {"long_name": "what DATCOM did with the point's card",
-                                       "flag_values": np.arange(len(STATUSES), dtype=np.int8),
-                                       "flag_meanings": " ".join(STATUSES)})
-    dataset["message"] = (dims, np.asarray([r.result.message for r in results], dtype=str).reshape(shape),
-                          {"long_name": "why the status is not ok, in DATCOM's words where it gave any"})
-    dataset["seconds"] = (dims, np.asarray([r.result.seconds for r in results], dtype=float).reshape(shape),
-                          {"long_name": "wall time of DATCOM's run of the point (its first run, when cached)",
-                           "units": "s"})
-    _derive(dataset, results, references, shape, alpha_ref)
+    added = {  # added in one update: each dataset[name] = ... aligns and merges the whole dataset again
+        "status": (dims, codes, {"long_name": "what DATCOM did with the point's card",
+                                 "flag_values": np.arange(len(STATUSES), dtype=np.int8),
+                                 "flag_meanings": " ".join(STATUSES)}),
+        "message": (dims, np.asarray([r.result.message for r in results], dtype=str).reshape(shape),
+                    {"long_name": "why the status is not ok, in DATCOM's words where it gave any"}),
+        "seconds": (dims, np.asarray([r.result.seconds for r in results], dtype=float).reshape(shape),
+                    {"long_name": "wall time of DATCOM's run of the point (its first run, when cached)", "units": "s"}),
+    }
+    dataset.update(added | _derived(dataset, results, references, shape, alpha_ref))
     dataset.attrs["datcom_sha256"] = digest
     notes = [n for n in (note(v) for v in varies) if n]
     if notes:
@@ -211,24 +212,25 @@ class _Cells:
         altitude_units = {r.altitude_unit for r in self.kinds}
         altitude = self.numbers[:, 1] * np.asarray(
             [printed_to_si(r.altitude_unit)[1] if len(altitude_units) > 1 else 1.0 for r in self.kinds])[self.kind]
-        configs = {(int(c), str(n)): i for i, (c, n) in enumerate(zip(dataset["case"].values,
-                                                                     dataset["configuration"].values))}
+        variables = dataset.variables  # Variables, not DataArrays: a DataArray is built at every dataset[name]
+        configs = {(int(c), str(n)): i for i, (c, n) in enumerate(zip(variables["case"].values,
+                                                                     variables["configuration"].values))}
         config = np.asarray([configs[(r.case, r.configuration)] for r in self.kinds], dtype=np.int64)[self.kind]
         lead = np.unravel_index(self.point, shape) if shape else ()
-        order = np.argsort(self._per_cell(lambda r: r.variable), kind="stable")  # by variable, in printed order
-        names = [self.kinds[k].variable for k in self.kind[order]]
-        starts = [0] + [i for i in range(1, len(names)) if names[i] != names[i - 1]] + [len(names)]
+        variable = self._per_cell(lambda r: r.variable)
+        order = np.argsort(variable, kind="stable")  # by variable, in printed order
+        starts = [0, *(np.flatnonzero(np.diff(variable[order])) + 1).tolist(), len(order)]
         for begin, end in zip(starts, starts[1:]):
             rows = order[begin:end]
-            name = names[begin]
-            array, flags = dataset[name], dataset[f"{name}_flag"]
+            name = self.kinds[self.kind[rows[0]]].variable
+            array, flags = variables[name], variables[f"{name}_flag"]
             units = {self.kinds[k].unit for k in np.unique(self.kind[rows])}
             scale = (np.asarray([printed_to_si(r.unit)[1] for r in self.kinds])[self.kind[rows]]
                      if len(units) > 1 else 1.0)
             index = [axis[rows] for axis in lead] + [config[rows]]
             for dim in array.dims[len(shape) + 1:]:
                 values = altitude[rows] if dim == "altitude" else self.numbers[rows, _COLUMN[dim]]
-                index.append(_positions(dataset[dim].values, values))
+                index.append(_positions(variables[dim].values, values))
             flat, first = np.unique(np.ravel_multi_index(index, array.shape), return_index=True)
             value = np.full(array.size, np.nan)
             flag = np.full(array.size, NOT_COMPUTED, dtype=np.int8)
@@ -271,11 +273,12 @@ def _positions(axis: np.ndarray, values: np.ndarray) -> np.ndarray:
     return out
 
 
-def _derive(dataset: xarray.Dataset, results: Sequence[PointResult], references: Sequence[References],
-            shape: tuple[int, ...], alpha_ref: float) -> None:
-    """``x_cg``, ``cbar``, ``CLa``, ``Cma``, ``static_margin`` and ``x_np`` (module docstring) into ``dataset``."""
+def _derived(dataset: xarray.Dataset, results: Sequence[PointResult], references: Sequence[References],
+             shape: tuple[int, ...], alpha_ref: float) -> dict[str, tuple]:
+    """``x_cg``, ``cbar``, ``CLa``, ``Cma``, ``static_margin`` and ``x_np`` (module docstring) of ``dataset``, as
+    (dims, values, attributes) by name; none without DATCOM's CLA and CMA over alpha."""
     if "CMA" not in dataset or "CLA" not in dataset or dataset["CMA"].dims[-1] != "alpha":
-        return
+        return {}
     configs = list(zip(dataset["case"].values.tolist(), dataset["configuration"].values.tolist()))
     x_cg = np.full((len(results), len(configs)), np.nan)
     cbar = np.full_like(x_cg, np.nan)
@@ -303,18 +306,19 @@ def _derive(dataset: xarray.Dataset, results: Sequence[PointResult], references:
            "reference and longitudinal reference length DATCOM printed")
     at = f" at alpha {alpha_ref:g} deg: DATCOM's static {{}} column, linear between the printed angles"
     ref = {"alpha_ref": float(alpha_ref)}
-    dataset["x_cg"] = (lead_config, x_cg, {"long_name": "moment reference centre x (the CG)", "units": length,
-                                           "comment": how})
-    dataset["cbar"] = (lead_config, cbar, {"long_name": "longitudinal reference length", "units": length,
-                                           "comment": how})
-    dataset["CLa"] = (per_condition, cla, {**ref, "long_name": "lift-curve slope" + at.format("CLA"),
-                                           "units": dataset["CLA"].attrs["units"]})
-    dataset["Cma"] = (per_condition, cma, {**ref, "long_name": "pitching-moment slope" + at.format("CMA"),
-                                           "units": dataset["CMA"].attrs["units"]})
-    dataset["static_margin"] = (per_condition, margin, {
-        **ref, "units": "1", "long_name": "static margin -Cma/CLa, of the reference chord (stable when positive)"})
-    dataset["x_np"] = (per_condition, x_np, {
-        **ref, "units": length, "long_name": "neutral point x_cg + static_margin * cbar (DATCOM's x, aft)"})
+    return {
+        "x_cg": (lead_config, x_cg, {"long_name": "moment reference centre x (the CG)", "units": length,
+                                     "comment": how}),
+        "cbar": (lead_config, cbar, {"long_name": "longitudinal reference length", "units": length, "comment": how}),
+        "CLa": (per_condition, cla, {**ref, "long_name": "lift-curve slope" + at.format("CLA"),
+                                     "units": dataset["CLA"].attrs["units"]}),
+        "Cma": (per_condition, cma, {**ref, "long_name": "pitching-moment slope" + at.format("CMA"),
+                                     "units": dataset["CMA"].attrs["units"]}),
+        "static_margin": (per_condition, margin, {
+            **ref, "units": "1", "long_name": "static margin -Cma/CLa, of the reference chord (stable when positive)"}),
+        "x_np": (per_condition, x_np, {
+            **ref, "units": length, "long_name": "neutral point x_cg + static_margin * cbar (DATCOM's x, aft)"}),
+    }
 
 
 def _at_alpha(dataset: xarray.Dataset, name: str, alpha: float) -> np.ndarray:

@@ -75,12 +75,11 @@ class Cells:
     def of(cls, output: DatcomOutput) -> Cells:
         index: dict[tuple, int] = {}
         kinds: list[Record] = []
-        kind: list[np.ndarray] = []
-        numbers: list[np.ndarray] = []
-        flags: list[np.ndarray] = []
+        kind: list[int] = []  # per block: its kind, Mach, altitude and the arrays of its cells
+        scalars: list[tuple[float, float]] = []
+        columns: tuple[list[np.ndarray], ...] = ([], [], [], [], [])  # alpha, delta, delta_asym, value, flag
         for block in blocks(output):
-            n = len(block.value)
-            if n == 0:
+            if len(block.value) == 0:
                 continue
             first = block.first()
             key = _kind_key(first)
@@ -88,15 +87,19 @@ class Cells:
             if i is None:
                 i = index[key] = len(kinds)
                 kinds.append(first)
-            kind.append(np.full(n, i, dtype=np.int32))
-            cells = np.empty((n, 6))
-            cells[:, 0], cells[:, 1], cells[:, 2], cells[:, 3], cells[:, 4], cells[:, 5] = (
-                block.mach, block.altitude, block.alpha, block.delta, block.delta_asym, block.value)
-            numbers.append(cells)
-            flags.append(block.flag)
+            kind.append(i)
+            scalars.append((block.mach, block.altitude))
+            for column, array in zip(columns, (block.alpha, block.delta, block.delta_asym, block.value, block.flag)):
+                column.append(array)
         if not kinds:
             return cls((), np.zeros(0, dtype=np.int32), np.zeros((0, 6)), np.zeros(0, dtype=np.int8))
-        return cls(tuple(kinds), np.concatenate(kind), np.concatenate(numbers), np.concatenate(flags))
+        sizes = [len(value) for value in columns[3]]
+        numbers = np.empty((sum(sizes), 6))  # joined once: per block, six column writes cost as much as its reading
+        numbers[:, :2] = np.repeat(np.asarray(scalars, dtype=float), sizes, axis=0)
+        for j, column in enumerate(columns[:4], start=2):
+            numbers[:, j] = np.concatenate(column)
+        return cls(tuple(kinds), np.repeat(np.asarray(kind, dtype=np.int32), sizes), numbers,
+                   np.concatenate(columns[4]))
 
 
 def assemble(card: Card, varies: Sequence[Vary], results: Sequence[PointResult], references: Sequence[References],

@@ -24,6 +24,7 @@ an axis: :func:`unplaced` lists such rows, and the dataset names them in its att
 
 from __future__ import annotations
 
+import functools
 import math
 import re
 from collections.abc import Iterator
@@ -63,6 +64,7 @@ MATRIX_NAMES = {"induced_drag": "D_CDI", "yawing": "CN_ASYM", "rolling": "CL_ROL
 ROLL_NAME = "CL_ROLL"
 
 
+@functools.lru_cache(maxsize=1024)  # a few dozen headers, asked for at every column of every page
 def variable_name(datcom_name: str) -> str:
     """A name valid in netCDF, MATLAB and Python for a DATCOM column header.
 
@@ -214,6 +216,8 @@ def _kept(axis: np.ndarray) -> np.ndarray | None:
 
 def _flags(missing) -> np.ndarray:
     """The flag of each cell of a sequence of reasons (None: a number)."""
+    if missing.count(None) == len(missing):  # the common case: every cell a number
+        return np.zeros(len(missing), dtype=np.int8)
     return np.array([0 if m is None else MISSING_FLAGS[m] for m in missing], dtype=np.int8)
 
 

@@ -44,7 +44,7 @@ from .sizes import MAX_INPUT_BYTES
 
 if TYPE_CHECKING:
     from .card import Card
-    from .output import DatcomOutput
+    from .output import DatcomOutput, PageMemo
 
 Style = Literal["argument", "stdin", "datcomplus"]
 Status = Literal["ok", "rejected", "crashed", "timed_out", "unfinished"]
@@ -186,12 +186,13 @@ class Execution:
 
 
 def execute(card: str | os.PathLike | Card, executable: Executable, *, timeout: float = DEFAULT_TIMEOUT,
-            source: str | None = None) -> Execution:
+            source: str | None = None, memo: PageMemo | None = None) -> Execution:
     """Run DATCOM on ``card`` and read its output (see :func:`run` for ``card``); ``source`` names the
-    output in its diagnostics (default ``<DATCOM output of CARD>``)."""
+    output in its diagnostics (default ``<DATCOM output of CARD>``); ``memo`` as
+    :func:`~datcomkit.output.reads_out` takes it."""
     label, data, name = _card(card)
     result, output = _execute(data, executable, timeout=timeout, name=name,
-                              source=source or f"<DATCOM output of {label}>")
+                              source=source or f"<DATCOM output of {label}>", memo=memo)
     return Execution(card=label, result=result, output=output)
 
 
@@ -253,8 +254,8 @@ def card_file_name(name: str) -> str:
     return ("card" if stem.lower() == "datcom" else stem) + ".dcm"
 
 
-def _execute(data: bytes, executable: Executable, *, timeout: float, name: str,
-             source: str) -> tuple[RunResult, DatcomOutput | None]:
+def _execute(data: bytes, executable: Executable, *, timeout: float, name: str, source: str,
+             memo: PageMemo | None = None) -> tuple[RunResult, DatcomOutput | None]:
     """Run ``executable`` on the card ``data`` in a fresh folder; the result and the output read."""
     card = card_file_name(name)
     folder = tempfile.mkdtemp(prefix="datcomkit-run-")
@@ -282,7 +283,7 @@ def _execute(data: bytes, executable: Executable, *, timeout: float, name: str,
             return RunResult("crashed", None, f"its output {os.path.basename(found[0])} is {size / 2 ** 20:.0f} MiB, "
                              f"more than the {MAX_INPUT_BYTES / 2 ** 20:g} MiB datcomkit reads", returncode,
                              seconds, style), None
-        status, message, output = classify(text, source)
+        status, message, output = classify(text, source, memo)
         return RunResult(status, text, message, returncode, seconds, style), output
     finally:
         shutil.rmtree(folder, ignore_errors=True)
@@ -393,7 +394,8 @@ def _quoted(text: str) -> str:
     return f"; it said: {said}"
 
 
-def classify(text: str, source: str | None = None) -> tuple[Status, str, DatcomOutput | None]:
+def classify(text: str, source: str | None = None,
+             memo: PageMemo | None = None) -> tuple[Status, str, DatcomOutput | None]:
     """The status of a printed output DATCOM wrote and exited 0 after, its message and the output read.
 
     Read with the output reader: an output without ``1 END OF JOB.`` is "unfinished"; one with error
@@ -404,7 +406,7 @@ def classify(text: str, source: str | None = None) -> tuple[Status, str, DatcomO
     from .output import reads_out
 
     try:
-        output = reads_out(text, source=source)
+        output = reads_out(text, source=source, memo=memo)
     except OutputError as error:
         where = f"output line {error.line}: " if error.line is not None else ""
         if _END_OF_JOB.search(text):

@@ -45,6 +45,7 @@ import numpy as np
 
 from .atomic import write_whole
 from .errors import RunError
+from .output.memo import PageMemo
 from .runner import DEFAULT_TIMEOUT, Executable, RunResult, classify, execute, find_executable
 from .sweep_data import ALPHA_REF, STATUSES, Cells, assemble
 from .sweep_spec import Vary, card_at, from_api, note, parse, resolve
@@ -291,8 +292,9 @@ def _gather(pool: Executor | None, tasks: list[Task], job: Job, cache, progress)
             progress(done)
 
     if pool is None:
+        memo = PageMemo()  # this sweep's own: dropped with it
         for chunk in chunks:
-            take(run_job(chunk))
+            take(run_job(chunk, memo))
     else:
         futures: list[Future] = [pool.submit(run_job, chunk) for chunk in chunks]
         try:
@@ -306,8 +308,18 @@ def _gather(pool: Executor | None, tasks: list[Task], job: Job, cache, progress)
     return results
 
 
-def run_job(job: Job) -> list[PointResult]:
-    """The worker: each task of ``job`` run (or its cached output read again), read and flattened."""
+_WORKER_MEMO: PageMemo | None = None  # a pool worker's pages read, kept from one task to the next
+
+
+def run_job(job: Job, memo: PageMemo | None = None) -> list[PointResult]:
+    """The worker: each task of ``job`` run (or its cached output read again), read and flattened.
+
+    The outputs are read with ``memo`` (None: this process's own), which hands back the pages an earlier
+    point printed the same (:mod:`datcomkit.output.memo`): most of a sweep's pages, at most points.
+    """
+    global _WORKER_MEMO
+    if memo is None:
+        memo = _WORKER_MEMO = _WORKER_MEMO or PageMemo()
     executable = None
     if any(task.cached is None for task in job.tasks):
         host, executable = probe(job.datcom, job.style, job.origin)
@@ -315,18 +327,18 @@ def run_job(job: Job) -> list[PointResult]:
             raise RunError(f"on worker host {host}: the DATCOM executable {executable.path} is not the one the sweep "
                            f"is keyed with (SHA-256 {executable.digest[:12]}... against {job.digest[:12]}...): give "
                            "every worker the same build")
-    return [_point(task, executable, job) for task in job.tasks]
+    return [_point(task, executable, job, memo) for task in job.tasks]
 
 
-def _point(task: Task, executable: Executable | None, job: Job) -> PointResult:
+def _point(task: Task, executable: Executable | None, job: Job, memo: PageMemo) -> PointResult:
     source = f"<DATCOM output of sweep point {task.index}>"
     if task.cached is None:
-        execution = execute(task.card_text, executable, timeout=job.timeout, source=source)
+        execution = execute(task.card_text, executable, timeout=job.timeout, source=source, memo=memo)
         result, output = execution.result, execution.output
     else:
         result, output = task.cached, None
         if result.output_text is not None and result.status in ("ok", "rejected", "unfinished"):
-            status, message, output = classify(result.output_text, source)  # as a fresh run with this reader
+            status, message, output = classify(result.output_text, source, memo)  # as a fresh run would
             result = replace(result, status=status, message=message)
     keep = job.keep_output and task.cached is None
     return PointResult(task.index, result if keep else replace(result, output_text=None),

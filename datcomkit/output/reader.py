@@ -28,6 +28,7 @@ from .lexer import LandmarkLexer
 from .cells import (FixedLayout, Missing, assign, boundaries, fixed_cells, header_centres,
                     row_cells, split_cells, value_of, NUMBER)
 from .lines import NAMED_VALUE, WORDS, Line, lines_with, no_row_after, numbered_lines, row_after
+from .memo import PageMemo
 from .model import (AUXILIARY_TITLE, Column, DatcomOutput, FlightCondition, Matrix, MatrixKind, OutputCase, Page,
                     Table, TableKind)
 from .schedule import DEVICE_GROUP, FLTCON_GROUP, Schedule, device_deltas, fltcon_schedule, schedule_group
@@ -117,9 +118,10 @@ class OutputBuilder:
     CACHES = ("condition_layouts", "decoded_blocks", "conditions", "fltcon_schedules", "named_values",
               "header_bounds", "auxiliary_pages", "device_deltas")
 
-    def __init__(self, text: str, source: str | None) -> None:
+    def __init__(self, text: str, source: str | None, memo: PageMemo | None = None) -> None:
         self.text = text
         self.source = source
+        self.memo = memo  # pages read before, from other files (module docstring of .memo)
         self.diagnostics: list[Diagnostic] = []
         self.deriv = "DEG"
         self.dim = LengthUnit.FT
@@ -390,6 +392,23 @@ class OutputBuilder:
     # ---- pages ------------------------------------------------------------------
 
     def _page(self, tree: Tree, case: int, diagnostics: list[Diagnostic]) -> Page:
+        """The page of ``tree`` (its diagnostics added to ``diagnostics``): from the memo when it has read it."""
+        if self.memo is None:
+            return self._read_page(tree, case, diagnostics)
+        banner = tree.children[0]
+        key = (self.text[banner.start_pos:_end(tree)], banner.line, case, self.schedule,
+               tuple(self.devices.items()), self.last_content_line)
+        known = self.memo.get(key)
+        if known is not None:
+            page, said = known
+            diagnostics += [d if d.file == self.source else d.trusted_copy(file=self.source) for d in said]
+            return page
+        first = len(diagnostics)
+        page = self._read_page(tree, case, diagnostics)
+        self.memo.put(key, page, tuple(diagnostics[first:]))
+        return page
+
+    def _read_page(self, tree: Tree, case: int, diagnostics: list[Diagnostic]) -> Page:
         banner, *children = tree.children
         lines = _lines_of(_after(banner))  # the page's title and heading lines
         heading = [text for line in lines if (text := line.text[1:].strip())
@@ -745,6 +764,14 @@ def _alerting(lines: list[Line], text: str | None = None) -> list[Line]:
     """The lines holding one of DATCOM's alert words, in any case (``text``: the lines joined, if at hand)."""
     upper = ("\n".join(line.text for line in lines) if text is None else text).upper()
     return lines_with(_ALERT_WORDS, lines, upper)
+
+
+def _end(tree: Tree) -> int:
+    """Where the text of a parse tree ends: after its last token."""
+    last = tree.children[-1]
+    while isinstance(last, Tree):
+        last = last.children[-1]
+    return last.start_pos + len(last)
 
 
 def _line(token: Token) -> Line:

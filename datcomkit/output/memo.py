@@ -1,0 +1,53 @@
+"""Pages read once, for reading many outputs of one card's variations (a sweep's points).
+
+The outputs of a card with a value changed print most pages again as they were: the section and
+wing pages a change of the CG leaves alone, the cases a change of one surface does not touch (Freya's
+XCG x twist sweep prints 6 of its 17 pages byte for byte the same at every point, and 2 more at
+every tenth).  A :class:`PageMemo` given to :func:`~datcomkit.output.reads_out` keeps each page it
+reads by what decides it: the page's text, the line it starts on, its case's number and the state
+the reader carries into the page from the cards echoed before it (the case's alpha schedule, its
+$SYMFLP / $ASYFLP deflections, and the file's last line, which a table shorter than its schedule
+is checked against).  A page with all of those equal is read the same (``tests/test_output_memo.py``
+reads every corpus output and every point of a sweep with a memo and without, and compares them), so
+the memo hands back the page read before, with the diagnostics it gave, named after the new file.
+
+The memo is the caller's, never the module's: a worker reading a sweep's points keeps one, and a
+reader without one reads as it always has.
+"""
+
+from __future__ import annotations
+
+from collections import OrderedDict
+from collections.abc import Hashable
+
+from ..errors import Diagnostic
+from .model import Page
+
+# Pages kept: a sweep's worker meets each of a point's ~10-20 pages once per point; the ones that
+# repeat come back within a few dozen points (a variable swept inside another: every tenth point).
+PAGES = 512
+
+
+class PageMemo:
+    """The last :data:`PAGES` pages read (least recently used out first), by their key."""
+
+    def __init__(self, size: int = PAGES) -> None:
+        self.size = size
+        self._pages: OrderedDict[Hashable, tuple[Page, tuple[Diagnostic, ...]]] = OrderedDict()
+        self.hits = 0
+        self.misses = 0
+
+    def get(self, key: Hashable) -> tuple[Page, tuple[Diagnostic, ...]] | None:
+        """The page read under ``key`` and the diagnostics it gave, or None."""
+        found = self._pages.get(key)
+        if found is None:
+            self.misses += 1
+            return None
+        self.hits += 1
+        self._pages.move_to_end(key)
+        return found
+
+    def put(self, key: Hashable, page: Page, diagnostics: tuple[Diagnostic, ...]) -> None:
+        self._pages[key] = (page, diagnostics)
+        if len(self._pages) > self.size:
+            self._pages.popitem(last=False)

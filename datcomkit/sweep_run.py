@@ -244,13 +244,14 @@ def _tasks(card: Card, varies: Sequence[Vary], points: list[tuple], digest: str,
            timeout: float) -> tuple[list[Task], list[References], int]:
     """Each point's task (its card text, its cached result when the cache has one), its card's references and
     how many points are cached."""
-    from .card import write_card
+    from .card.writer import SharedGroups, write_card
 
     folder = None if cache is None else Path(cache)
     tasks, references, cached = [], [], 0
+    lines = SharedGroups(card)  # the groups no spec sets are the card's own in every point
     for index, values in enumerate(points):
         point = card_at(card, varies, values)
-        text = write_card(point)
+        text = write_card(point, lines=lines)
         entry = _load(folder, text, digest, timeout) if folder is not None else None
         cached += entry is not None
         tasks.append(Task(index, text, entry))

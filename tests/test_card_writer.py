@@ -77,3 +77,18 @@ def test_the_last_next_case_is_written_as_the_file_had_it():
     built = Card(cases=(Case(save=True),))  # built in Python: no NEXT CASE after a SAVE
     assert not write_card(built).rstrip().endswith("NEXT CASE")
     assert write_card(Card(cases=(Case(damp=True),))).rstrip().endswith("NEXT CASE")
+
+
+def test_cards_made_of_one_write_alike_with_its_groups_shared():
+    """SharedGroups formats the card's own groups once; a group a point changed is formatted itself."""
+    from datcomkit.card.writer import SharedGroups, write_card as write
+    from datcomkit.sweep_spec import card_at, from_api, resolve
+
+    card = read_card(SAMPLES / "freya.dcm")
+    varies = resolve([from_api("SYNTHS.XCG", [0.15, 0.2]), from_api("WGPLNF.TWISTA", [-3.0])], card)
+    shared = SharedGroups(card)
+    for values in ([0.15, -3.0], [0.2, -3.0]):
+        point = card_at(card, varies, values)
+        assert write(point, lines=shared) == write_card(point)
+        assert f" $SYNTHS XCG={values[0]:g}," in write(point, lines=shared)
+    assert write(card, lines=shared) == write_card(card)

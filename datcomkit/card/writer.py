@@ -10,6 +10,7 @@ text back gives an equal card.
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from typing import Any
 
 from ..errors import DatcomError
@@ -27,16 +28,30 @@ FLAG_CARDS = (("damp", "DAMP"), ("part", "PART"), ("build", "BUILD"), ("trim", "
               ("plot", "PLOT"), ("namelist", "NAMELIST"), ("print_extrap", "PRINT EXTRAP"))
 
 
-def write_card(card: Card) -> str:
-    """DATCOM card text for every case of ``card``."""
+def write_card(card: Card, *, lines: Callable[[Namelist], list[str]] | None = None) -> str:
+    """DATCOM card text for every case of ``card``; ``lines`` gives a group's card lines (None:
+    :func:`group_lines`; a :class:`SharedGroups` for many cards made of one)."""
     template = template_environment().get_template("card/card.dcm.j2")
-    views = [_case_view(case) for case in card.cases]
+    views = [_case_view(case, lines or group_lines) for case in card.cases]
     if views:
         views[-1]["next_case"] = card.final_next_case()
     return template.render(cases=views)
 
 
-def _case_view(case: Case) -> dict[str, Any]:
+class SharedGroups:
+    """:func:`group_lines` with the lines of ``card``'s own groups formatted once: for writing many cards
+    made of it with a few values changed (a sweep's points: the groups a point leaves as they were are
+    ``card``'s own objects, and are written as they are)."""
+
+    def __init__(self, card: Card) -> None:
+        self._known = {id(group): (group, group_lines(group)) for case in card.cases for group in case.namelists}
+
+    def __call__(self, group: Namelist) -> list[str]:
+        known = self._known.get(id(group))
+        return known[1] if known is not None and known[0] is group else group_lines(group)
+
+
+def _case_view(case: Case, lines: Callable[[Namelist], list[str]]) -> dict[str, Any]:
     controls: list[str] = []
     if case.dim is not None:
         controls.append(f"DIM {case.dim.value}")
@@ -47,7 +62,7 @@ def _case_view(case: Case) -> dict[str, Any]:
     return {
         "controls": controls,
         "caseid": _caseid_card(case.caseid) if case.caseid is not None else None,
-        "groups": [group_lines(group) for group in case.namelists],
+        "groups": [lines(group) for group in case.namelists],
         "airfoils": [airfoil.text for airfoil in case.airfoils],
         "save": case.save,
         "next_case": True,

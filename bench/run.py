@@ -20,6 +20,7 @@ Figures (targets in brackets):
 from __future__ import annotations
 
 import argparse
+import gc
 import importlib.util
 import os
 import shutil
@@ -382,13 +383,17 @@ def sweep_rows(scratch: Path, repeat: int) -> list[tuple[str, ...]]:
     n = len(texts)
     times: dict[str, list[float]] = {"bare": [], "1": [], "2": []}
     run_sweep(card, SWEEP, datcom=executable, jobs=2)  # untimed: imports xarray, fills the page cache
-    for turn in range(repeat):  # the three take turns: they see the same machine
-        times["bare"].append(bare_loop(executable, texts, scratch))
-        for jobs in (1, 2):
-            cache = scratch / f"sweep-cache-{turn}-{jobs}"
-            start = time.perf_counter()
-            run_sweep(card, SWEEP, datcom=executable, jobs=jobs, cache=cache)
-            times[str(jobs)].append(time.perf_counter() - start)
+    gc.freeze()  # as `datcomkit sweep` freezes what its imports made before it runs the sweep
+    try:
+        for turn in range(repeat):  # the three take turns: they see the same machine
+            times["bare"].append(bare_loop(executable, texts, scratch))
+            for jobs in (1, 2):
+                cache = scratch / f"sweep-cache-{turn}-{jobs}"
+                start = time.perf_counter()
+                run_sweep(card, SWEEP, datcom=executable, jobs=jobs, cache=cache)
+                times[str(jobs)].append(time.perf_counter() - start)
+    finally:
+        gc.unfreeze()
     rate = {name: n / statistics.median(values) for name, values in times.items()}
     one, two = rate["1"] / rate["bare"], rate["2"] / rate["1"]
     own = (1 / rate["1"] - 1 / rate["bare"]) * 1e3

@@ -963,6 +963,11 @@ def sweep_command(ctx: click.Context, card: str, specs: tuple[str, ...], output_
                        err=True)
 
     root = Path(output_dir)
+    # The command's own choice for its process (the library never touches the collector): what the imports
+    # made (xarray's ~100,000 objects) frozen out of the cyclic collector, which otherwise walks it at each full
+    # collection while the points' pages and cells pile up (~0.6 ms a point of Freya's); the pool's workers,
+    # forked after it, no longer write to those objects' pages for the collector either.
+    gc.freeze()
     try:
         result = _run(ctx, run_sweep, card, varies, datcom=datcom, style=style, executor=pool, jobs=jobs or 1,
                       cache=root / "cache", timeout=DEFAULT_TIMEOUT if timeout is None else timeout,

@@ -42,7 +42,8 @@ import datcomkit  # noqa: E402
 FREYA = REPO / "samples" / "freya.out"
 FREYA_AIRFRAME = REPO / "samples" / "freya.toml"
 CLI = [sys.executable, "-m", "datcomkit"]
-PYTHON_BEFORE_NS = 21_000.0  # ns/eval of the emitted Python before issue 16 (a linear search per table)
+# The module emitted for Freya before issue 16 (a linear search of each table's axes), timed in the same run.
+PYTHON_BEFORE = REPO / "bench" / "baseline" / "freya_aero_per_table_search.py"
 
 DRIVER = r"""
 #define _POSIX_C_SOURCE 199309L
@@ -260,19 +261,16 @@ def evaluation_rows(scratch: Path) -> list[tuple[str, ...]]:
         rows.append(row("emitted C, six coefficients", "-", "ns/eval", "<= 50", "gcc not found"))
     (name, text), = datcomkit.emit(model, "python").items()
     (scratch / name).write_text(text)
-    spec = importlib.util.spec_from_file_location("freya_bench", scratch / name)
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    n = 20_000
-    start = time.perf_counter()
-    for i in range(n):
-        module.coefficients(alpha=-0.1 + 0.45 * (i % 1000) / 1000, beta=0.01, p=0.1, q=0.05, r=-0.02, V=13.59,
-                            mach=0.04, delta_e=0.02, delta_a=-0.01)
-    python_ns = (time.perf_counter() - start) / n * 1e9
-    target = PYTHON_BEFORE_NS / 4   # issue 16: 4x faster than the 21 us of the per-table search
-    verdict = "ok" if python_ns <= target else "MISSED"
-    rows.append(row("emitted Python, six coefficients", f"{python_ns:.0f}", "ns/eval", f"<= {target:.0f}",
-                    f"{verdict}, {PYTHON_BEFORE_NS / python_ns:.1f}x faster than 21 us"))
+    module, before = python_module(scratch / name, "freya_bench"), python_module(PYTHON_BEFORE, "freya_before")
+    times: dict[str, list[float]] = {"now": [], "before": []}
+    for _ in range(3):  # the two take turns: they see the same machine
+        for label, evaluated in (("now", module), ("before", before)):
+            times[label].append(evaluation_ns(evaluated, 20_000))
+    python_ns, before_ns = min(times["now"]), min(times["before"])
+    speedup = before_ns / python_ns  # issue 16: at least 4x faster than the per-table search
+    rows.append(row("emitted Python, six coefficients", f"{python_ns:.0f}", "ns/eval", ">= 4x",
+                    f"{'ok' if speedup >= 4 else 'MISSED'}, {speedup:.1f}x faster than the module emitted before "
+                    f"issue 16 ({before_ns:.0f} ns in this run: {PYTHON_BEFORE.relative_to(REPO)})"))
     states = 10_000
     alpha = np.array([-0.1 + 0.45 * (i % 1000) / 1000 for i in range(states)])
     batch_s = min(seconds_of(lambda: module.coefficients_batch(alpha=alpha, beta=0.01, p=0.1, q=0.05, r=-0.02,
@@ -282,6 +280,23 @@ def evaluation_rows(scratch: Path) -> list[tuple[str, ...]]:
                     note="coefficients_batch(), numpy arrays in and out"))
     rows.append(jsbsim_row(model, scratch))
     return rows
+
+
+def python_module(path: Path, name: str):
+    """The Python module at ``path``, imported as ``name``."""
+    spec = importlib.util.spec_from_file_location(name, path)
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+def evaluation_ns(module, n: int) -> float:
+    """ns per call of an emitted module's coefficients() over ``n`` states of Freya's range."""
+    start = time.perf_counter()
+    for i in range(n):
+        module.coefficients(alpha=-0.1 + 0.45 * (i % 1000) / 1000, beta=0.01, p=0.1, q=0.05, r=-0.02, V=13.59,
+                            mach=0.04, delta_e=0.02, delta_a=-0.01)
+    return (time.perf_counter() - start) / n * 1e9
 
 
 def seconds_of(work) -> float:

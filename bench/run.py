@@ -397,26 +397,37 @@ def sweep_rows(scratch: Path, repeat: int) -> list[tuple[str, ...]]:
              for values in itertools.product(*(v.values for v in varies))]
     n = len(texts)
     times: dict[str, list[float]] = {"bare": [], "1": [], "2": []}
+    cpu: dict[str, list[tuple[float, float]]] = {"bare": [], "1": []}  # (this process's, its children's) s
     run_sweep(card, SWEEP, datcom=executable, jobs=2)  # untimed: imports xarray, fills the page cache
     gc.freeze()  # as `datcomkit sweep` freezes what its imports made before it runs the sweep
     try:
         for turn in range(repeat):  # the three take turns: they see the same machine
-            times["bare"].append(bare_loop(executable, texts, scratch))
-            for jobs in (1, 2):
-                cache = scratch / f"sweep-cache-{turn}-{jobs}"
-                start = time.perf_counter()
-                run_sweep(card, SWEEP, datcom=executable, jobs=jobs, cache=cache)
-                times[str(jobs)].append(time.perf_counter() - start)
+            for name in ("bare", "1", "2"):
+                before, start = os.times(), time.perf_counter()
+                if name == "bare":
+                    bare_loop(executable, texts, scratch)
+                else:
+                    run_sweep(card, SWEEP, datcom=executable, jobs=int(name), cache=scratch / f"sweep-{turn}-{name}")
+                times[name].append(time.perf_counter() - start)
+                after = os.times()
+                if name in cpu:
+                    cpu[name].append((after.user + after.system - before.user - before.system,
+                                      after.children_user + after.children_system
+                                      - before.children_user - before.children_system))
     finally:
         gc.unfreeze()
     rate = {name: n / statistics.median(values) for name, values in times.items()}
     one, two = rate["1"] / rate["bare"], rate["2"] / rate["1"]
     own = (1 / rate["1"] - 1 / rate["bare"]) * 1e3
+    # CPU time, steadier than wall time on a machine whose speed drifts: the sweep's own (its process's, less the
+    # plain loop's own for starting and waiting for DATCOM) against DATCOM's (the children's of the plain loop)
+    own_cpu = (statistics.median(c[0] for c in cpu["1"]) - statistics.median(c[0] for c in cpu["bare"])) / n * 1e3
+    datcom_cpu = statistics.median(c[1] for c in cpu["bare"]) / n * 1e3
     note = f"Freya XCG x twist, {n} points, median of {repeat}; DATCOM {where}"
     return [row("DATCOM alone, a plain loop", f"{rate['bare']:.0f}", "pts/s", note=note),
             row("sweep --jobs 1", f"{rate['1']:.0f}", "pts/s", ">= 0.5x", f"{'ok' if one >= 0.5 else 'MISSED'}, "
                 f"{one:.2f}x the loop: datcomkit's own work {own:.1f} ms/point against DATCOM's "
-                f"{1e3 / rate['bare']:.1f} ms"),
+                f"{1e3 / rate['bare']:.1f} ms (CPU: {own_cpu:.1f} against {datcom_cpu:.1f} ms)"),
             row("sweep --jobs 2", f"{rate['2']:.0f}", "pts/s", ">= 1.7x", f"{'ok' if two >= 1.7 else 'MISSED'}, "
                 f"{two:.2f}x --jobs 1")]
 

@@ -34,6 +34,7 @@ import json
 import os
 import signal
 import socket
+import threading
 import time
 from collections.abc import Callable, Mapping, Sequence
 from concurrent.futures import Executor, Future, ProcessPoolExecutor, as_completed
@@ -309,18 +310,21 @@ def _gather(pool: Executor | None, tasks: list[Task], job: Job, cache, progress)
     return results
 
 
-_WORKER_MEMO: PageMemo | None = None  # a pool worker's pages read, kept from one task to the next
+# A worker's pages read, kept from one task to the next: one per thread (a pool's worker process has one; a
+# Dask worker runs tasks in several threads of one process, and a memo is not shared between threads).
+_WORKER = threading.local()
 
 
 def run_job(job: Job, memo: PageMemo | None = None) -> list[PointResult]:
     """The worker: each task of ``job`` run (or its cached output read again), read and flattened.
 
-    The outputs are read with ``memo`` (None: this process's own), which hands back the pages an earlier
+    The outputs are read with ``memo`` (None: this thread's own), which hands back the pages an earlier
     point printed the same (:mod:`datcomkit.output.memo`): most of a sweep's pages, at most points.
     """
-    global _WORKER_MEMO
     if memo is None:
-        memo = _WORKER_MEMO = _WORKER_MEMO or PageMemo()
+        memo = getattr(_WORKER, "memo", None)
+        if memo is None:
+            memo = _WORKER.memo = PageMemo()
     executable = None
     if any(task.cached is None for task in job.tasks):
         host, executable = probe(job.datcom, job.style, job.origin)

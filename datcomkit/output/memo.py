@@ -25,11 +25,15 @@ from .model import Page
 
 # Pages kept: a sweep's worker meets each of a point's ~10-20 pages once per point; the ones that
 # repeat come back within a few dozen points (a variable swept inside another: every tenth point).
+# 512 of Freya's pages, with their keys' texts, hold 7 MiB.
 PAGES = 512
 
 
 class PageMemo:
-    """The last :data:`PAGES` pages read (least recently used out first), by their key."""
+    """The last :data:`PAGES` pages read (least recently used out first), by their key.
+
+    One reader at a time: a memo is not shared between threads (each of a Dask worker's has its own).
+    """
 
     def __init__(self, size: int = PAGES) -> None:
         self.size = size

@@ -94,7 +94,7 @@ class Cells:
         if not kinds:
             return cls((), np.zeros(0, dtype=np.int32), np.zeros((0, 6)), np.zeros(0, dtype=np.int8))
         sizes = [len(value) for value in columns[3]]
-        numbers = np.empty((sum(sizes), 6))  # joined once: per block, six column writes cost as much as its reading
+        numbers = np.empty((sum(sizes), 6))  # each column joined once, not written block by block
         numbers[:, :2] = np.repeat(np.asarray(scalars, dtype=float), sizes, axis=0)
         for j, column in enumerate(columns[:4], start=2):
             numbers[:, j] = np.concatenate(column)

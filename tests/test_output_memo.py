@@ -105,3 +105,17 @@ def test_a_sweeps_outputs_read_through_one_memo_are_read_as_alone(datcom_executa
     for i, text in enumerate(texts):
         assert dump(text, f"point {i}", memo) == dump(text, f"point {i}")
     assert memo.hits >= 4 * (len(texts) - 1)  # the pages neither variable changes, at every point after the first
+
+
+def test_the_readers_caches_kept_in_the_memo_start_again_when_full(monkeypatch):
+    from datcomkit.output import memo as memo_module
+    from datcomkit.output.reader import OutputBuilder
+
+    monkeypatch.setattr(memo_module, "CACHE_ENTRIES", 3)
+    memo = PageMemo()
+    reads_out(FREYA, "freya.out", memo=memo)
+    full = [name for name in OutputBuilder.CACHES if len(memo._caches[name]) > 3]
+    assert full  # Freya's file alone fills some past 3
+    for name in full:
+        assert memo.cache(name) == {} and memo.cache(name) is memo._caches[name]
+    assert dump(FREYA, "freya.out", memo) == dump(FREYA, "freya.out")

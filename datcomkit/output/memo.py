@@ -10,6 +10,10 @@ $SYMFLP / $ASYFLP deflections, and the file's last line, which a table shorter t
 is checked against).  A page with all of those equal is read the same (``tests/test_output_memo.py``
 reads every corpus output and every point of a sweep with a memo and without, and compares them), so
 the memo hands back the page read before, with the diagnostics it gave, named after the new file.
+The reader's per-file caches (:attr:`~datcomkit.output.reader.OutputBuilder.CACHES`: what it decoded
+from a text, by that text, such as a table's block of rows or a flight condition's line) are kept in the
+memo too, from one file to the next: a page that changed often holds tables another point printed the
+same (Freya's sweep: 369 of the 701 tables of the pages read again).
 
 The memo is the caller's, never the module's: a worker reading a sweep's points keeps one, and a
 reader without one reads as it always has.
@@ -27,6 +31,9 @@ from .model import Page
 # repeat come back within a few dozen points (a variable swept inside another: every tenth point).
 # 512 of Freya's pages, with their keys' texts, hold 7 MiB.
 PAGES = 512
+# Entries a shared cache of the reader may hold before it starts again empty (a sweep's points keep adding
+# the texts that changed: Freya's add ~40 a point).
+CACHE_ENTRIES = 20_000
 
 
 class PageMemo:
@@ -38,8 +45,17 @@ class PageMemo:
     def __init__(self, size: int = PAGES) -> None:
         self.size = size
         self._pages: OrderedDict[Hashable, tuple[Page, tuple[Diagnostic, ...]]] = OrderedDict()
+        self._caches: dict[str, dict] = {}
         self.hits = 0
         self.misses = 0
+
+    def cache(self, name: str) -> dict:
+        """The reader's cache ``name``, shared by the files read with this memo (emptied when it holds more
+        than :data:`CACHE_ENTRIES`)."""
+        found = self._caches.setdefault(name, {})
+        if len(found) > CACHE_ENTRIES:
+            found.clear()
+        return found
 
     def get(self, key: Hashable) -> tuple[Page, tuple[Diagnostic, ...]] | None:
         """The page read under ``key`` and the diagnostics it gave, or None."""

@@ -111,12 +111,13 @@ class OutputBuilder:
 
     A file prints much of itself again (each case of a SAVE chain, each Mach number):
     the attributes named in ``CACHES`` keep what was decoded from a text, by that
-    text, for the rest of the file.  They never change what is read
-    (``tests/test_output_reader.py`` reads with them forgetting everything).
+    text, for the rest of the file (and, with a ``memo``, for the files read after it).
+    They never change what is read (``tests/test_output_reader.py`` reads with them
+    forgetting everything).
     """
 
-    CACHES = ("condition_layouts", "decoded_blocks", "conditions", "fltcon_schedules", "named_values",
-              "header_bounds", "auxiliary_pages", "device_deltas")
+    CACHES = ("condition_layouts", "decoded_blocks", "decoded_matrices", "conditions", "fltcon_schedules",
+              "named_values", "header_bounds", "auxiliary_pages", "device_deltas")
 
     def __init__(self, text: str, source: str | None, memo: PageMemo | None = None) -> None:
         self.text = text
@@ -130,12 +131,16 @@ class OutputBuilder:
         self.short: list[tuple[str, int, int, int, float]] = []  # a page's tables shorter than the schedule
         self.condition_layouts: dict[tuple[str, str, str], tuple[list[float], list[str]]] = {}
         self.decoded_blocks: dict[tuple[str, tuple[str, ...], str], tuple[Column, dict[str, Column]]] = {}
+        self.decoded_matrices: dict[tuple, tuple[Matrix | None, int, int]] = {}
         self.conditions: dict[tuple[tuple[str, str, str], str], FlightCondition] = {}
         self.fltcon_schedules: dict[str, Schedule] = {}
         self.device_deltas: dict[str, tuple[float, ...]] = {}
         self.named_values: dict[str, list[tuple[str, float]]] = {}  # a line's NAME = value items
         self.header_bounds: dict[tuple[str, tuple[str, ...]], list[float]] = {}
         self.auxiliary_pages: dict[tuple[str, tuple[int, ...]], tuple[int, dict[str, float], list[Table]]] = {}
+        if memo is not None:  # decoded from the same texts in the files read before: kept from one to the next
+            for name in self.CACHES:
+                setattr(self, name, memo.cache(name))
 
     @cached_property
     def last_content_line(self) -> int:
@@ -670,10 +675,25 @@ class OutputBuilder:
 
     def _matrix(self, kind: MatrixKind, name: str, header: Line, body: list[Line],
                 axis: str) -> tuple[Matrix | None, list[Line]]:
+        key = (kind, name, axis, header.text, tuple(line.text for line in body))
+        decoded = self.decoded_matrices.get(key)  # a file prints a matrix again (each case of a SAVE chain)
+        if decoded is None:
+            decoded = self.decoded_matrices[key] = self._decode_matrix(kind, name, header, body, axis)
+        matrix, used, first = decoded
+        if matrix is None:
+            return None, body[used:]
+        no_row_after(f"{name} matrix", body[used:])
+        self._check_alphas(f"{name} matrix", matrix.rows.values, matrix.rows.missing, body[first].number)
+        return (matrix if matrix.line == header.number else matrix.trusted_copy(line=header.number)), body[used:]
+
+    def _decode_matrix(self, kind: MatrixKind, name: str, header: Line, body: list[Line],
+                       axis: str) -> tuple[Matrix | None, int, int]:
+        """The matrix under ``header`` (None: no deflections or no rows), the lines of ``body`` it takes and
+        the index in ``body`` of its first row."""
         after = header.text.split("=", 1)[1]
         deltas = [value for value, missing, _ in split_cells(after)]
         if not deltas:  # DATCOM prints the frame of the table without deflections (no NDELTA)
-            return None, body
+            return None, 0, 0
         rows: list[float] = []
         values: list[tuple[float, ...]] = []
         missing: list[tuple[Missing | None, ...]] = []
@@ -700,20 +720,18 @@ class OutputBuilder:
                                  f"{len(deltas)} deflections, or two under one", line)
             label, why = row[0]
             if not rows:
-                first_row = line.number
+                first_row = used
             rows.append(label)
             labels_missing.append(why)
             values.append(tuple(value for value, _ in row[1:]))
             missing.append(tuple(reason for _, reason in row[1:]))
             used += 1
         if not rows:
-            return None, body[used:]
-        no_row_after(f"{name} matrix", body[used:])
-        self._check_alphas(f"{name} matrix", tuple(rows), tuple(labels_missing), first_row)
+            return None, used, 0
         return Matrix.trusted(kind=kind, name=name, unit="-",
                               rows=Column.printed("ALPHA", "deg", tuple(rows), tuple(labels_missing)),
                               columns=Column.printed(axis, "deg", tuple(deltas), (None,) * len(deltas)),
-                              values=tuple(values), missing=tuple(missing), line=header.number), body[used:]
+                              values=tuple(values), missing=tuple(missing), line=header.number), used, first_row
 
 
 # A section page prints one of these per Mach number (the named values keep the first only).

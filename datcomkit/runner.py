@@ -29,6 +29,7 @@ from __future__ import annotations
 import hashlib
 import os
 import re
+import select
 import shutil
 import signal
 import subprocess
@@ -307,23 +308,44 @@ def _start(command: list[str], folder: str, card: str, timeout: float,
                 process.stdin.close()
             except BrokenPipeError:  # it exited without reading: its exit status says the rest
                 pass
-            # A timer kills the group at the timeout while this thread blocks in wait(): Popen.wait with a
-            # timeout polls, sleeping 0.5, 1, 2, 4 ... ms between looks, which added 2.5-8 ms to every
-            # run of a few milliseconds (a third of a sweep point's time).
-            expired = threading.Event()
-            timer = threading.Timer(timeout, _expire, (process, expired))
-            timer.start()
-            try:
-                returncode: int | None = process.wait()
-            finally:
-                timer.cancel()
-            if expired.is_set():
-                returncode = None
+            returncode = _wait(process, timeout)
         finally:
             _kill_group(process)
         seconds = time.perf_counter() - started
         said = _tail(stderr) or _tail(stdout)  # a build that reports on standard output says it there
         return returncode, seconds, said
+
+
+def _wait(process: subprocess.Popen, timeout: float) -> int | None:
+    """The exit status of ``process``, or None when it still ran after ``timeout`` seconds (its group killed).
+
+    Popen.wait with a timeout polls, sleeping 0.5, 1, 2, 4 ... ms between looks, which added 2.5-8 ms to
+    every run of a few milliseconds (a third of a sweep point's time).  On Linux the process's pidfd is
+    waited on with the timeout (no thread); elsewhere a timer thread kills the group at the timeout while
+    this one blocks in wait() (~0.2 ms a run to start and stop).
+    """
+    try:
+        pidfd = os.pidfd_open(process.pid)
+    except (AttributeError, OSError):  # not Linux (3.9+, kernel 5.3+)
+        pidfd = None
+    if pidfd is not None:
+        try:
+            ready = select.poll()
+            ready.register(pidfd, select.POLLIN)
+            if not ready.poll(timeout * 1000.0):  # still running: its group killed, reaped
+                _kill_group(process)
+                return None
+        finally:
+            os.close(pidfd)
+        return process.wait()
+    expired = threading.Event()
+    timer = threading.Timer(timeout, _expire, (process, expired))
+    timer.start()
+    try:
+        returncode = process.wait()
+    finally:
+        timer.cancel()
+    return None if expired.is_set() else returncode
 
 
 def _tail(file) -> str:

@@ -240,7 +240,13 @@ def test_a_failed_run_is_a_run_error_naming_the_card(kind, tmp_path):
     assert "Traceback" not in shown.output and not (tmp_path / "out" / "freya.out").exists()
 
 
-def test_a_timeout_kills_the_whole_process_group(tmp_path):
+@pytest.mark.parametrize("wait", ["pidfd", "timer"])
+def test_a_timeout_kills_the_whole_process_group(wait, tmp_path, monkeypatch):
+    """On Linux the run's pidfd is waited on; elsewhere (no os.pidfd_open) a timer thread kills the group."""
+    if wait == "timer":
+        monkeypatch.delattr(os, "pidfd_open", raising=False)
+    elif not hasattr(os, "pidfd_open"):
+        pytest.skip("os.pidfd_open is Linux's (Python 3.9+)")
     pid_file = tmp_path / "child.pid"
     exe = fake(tmp_path, "datcom", f'sleep 60 &\necho $! > "{pid_file}"\nwait\n')
     started = time.perf_counter()
@@ -254,6 +260,15 @@ def test_a_timeout_kills_the_whole_process_group(tmp_path):
         time.sleep(0.05)
     else:
         pytest.fail(f"the child {child} of the timed-out run is still running")
+
+
+def test_a_run_waited_for_by_the_timer_ends_as_by_the_pidfd(tmp_path, monkeypatch):
+    exe = fake(tmp_path, "datcom", f'cp "{FREYA}" output.dat\n')
+    by_pidfd = run_text("x\n", find_executable(exe))
+    monkeypatch.delattr(os, "pidfd_open", raising=False)
+    by_timer = run_text("x\n", find_executable(exe))
+    assert by_timer.status == by_pidfd.status == "ok" and by_timer.returncode == 0
+    assert by_timer.output_text == by_pidfd.output_text
 
 
 def test_each_run_has_a_fresh_folder_removed_afterwards(tmp_path):

@@ -119,3 +119,30 @@ def test_the_readers_caches_kept_in_the_memo_start_again_when_full(monkeypatch):
     for name in full:
         assert memo.cache(name) == {} and memo.cache(name) is memo._caches[name]
     assert dump(FREYA, "freya.out", memo) == dump(FREYA, "freya.out")
+
+
+def test_a_text_of_known_landmarks_gets_the_tree_of_its_parse_unparsed(monkeypatch):
+    from lark import Token
+
+    from datcomkit.output import reader
+    from datcomkit.output.reader import normalized, parse_output_text
+    from datcomkit.resources import lalr_parser
+
+    class Counted:  # the parser, its parses counted
+        def __init__(self, real):
+            self.real, self.lexer_conf, self.parses = real, real.lexer_conf, 0
+
+        def parse(self, text):
+            self.parses += 1
+            return self.real.parse(text)
+
+    parsed = parse_output_text(other := normalized(FREYA).replace("ALSCHD(1)=-0.2,0.0,1.0", "ALSCHD(1)=-0.4,0.0,1.0"))
+    counted = Counted(lalr_parser("out.lark", lexer=reader.LandmarkLexer))
+    monkeypatch.setattr(reader, "lalr_parser", lambda *args, **kwargs: counted)
+    memo = PageMemo()
+    parse_output_text(normalized(FREYA), memo)
+    grown = parse_output_text(other, memo)  # other tokens (an echoed angle), the same types
+    assert counted.parses == 1 and len(memo.cache("tree_shapes")) == 1
+    assert grown == parsed
+    tokens = [(t, t.type, t.start_pos, t.line) for t in grown.scan_values(lambda v: isinstance(v, Token))]
+    assert tokens == [(t, t.type, t.start_pos, t.line) for t in parsed.scan_values(lambda v: isinstance(v, Token))]

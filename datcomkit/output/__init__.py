@@ -22,7 +22,7 @@ def reads_out(text: str, source: str | None = None, *, memo: PageMemo | None = N
     check_text(text, "DATCOM printed output", source)
     text = normalized(text)
     try:
-        return OutputBuilder(text, source, memo).build(parse_output_text(text))
+        return OutputBuilder(text, source, memo).build(parse_output_text(text, memo))
     except OutputError as error:
         raise error.with_file(source) if source and not error.file else error
 

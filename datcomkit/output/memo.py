@@ -13,7 +13,8 @@ the memo hands back the page read before, with the diagnostics it gave, named af
 The reader's per-file caches (:attr:`~datcomkit.output.reader.OutputBuilder.CACHES`: what it decoded
 from a text, by that text, such as a table's block of rows or a flight condition's line) are kept in the
 memo too, from one file to the next: a page that changed often holds tables another point printed the
-same (Freya's sweep: 369 of the 701 tables of the pages read again).
+same (Freya's sweep: 369 of the 701 tables of the pages read again).  And a file whose landmarks lex to
+the token types of one read before gets that file's parse tree shape with its own tokens, unparsed.
 
 The memo is the caller's, never the module's: a worker reading a sweep's points keeps one, and a
 reader without one reads as it always has.

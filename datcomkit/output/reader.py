@@ -14,7 +14,9 @@ output (empty, truncated, cut inside a table, garbage) raises
 
 from __future__ import annotations
 
+import functools
 import re
+from collections.abc import Iterator
 from functools import cached_property
 
 from lark import Token, Tree
@@ -88,15 +90,47 @@ def normalized(text: str) -> str:
     return text if text.endswith("\n") else text + "\n"
 
 
-def parse_output_text(text: str):
-    """The lark tree of an output text; :class:`OutputError` when the file's structure is broken."""
+def parse_output_text(text: str, memo: PageMemo | None = None):
+    """The lark tree of an output text; :class:`OutputError` when the file's structure is broken.
+
+    With ``memo``, a text whose landmarks lex to the token types of a text parsed before gets that tree's
+    shape with its own tokens, unparsed: an LALR parse is decided by the types of its tokens alone.
+    """
+    parser = lalr_parser("out.lark", lexer=LandmarkLexer)
+    shapes = memo.cache("tree_shapes") if memo is not None else None
+    if shapes is not None:
+        tokens = list(_landmark_lexer(parser).lex(text))
+        types = tuple(token.type for token in tokens)
+        shape = shapes.get(types)
+        if shape is not None:
+            return _grown(shape, iter(tokens))
     try:
-        return lalr_parser("out.lark", lexer=LandmarkLexer).parse(text)
+        tree = parser.parse(text)
     except UnexpectedInput as error:
         found = text[error.pos_in_stream:].split("\n", 1)[0].strip() if error.pos_in_stream is not None else ""
         raise OutputError(f"expected {_expected(error)}, found {found[:40]!r}" if found else
                           f"expected {_expected(error)}, found the end of the file",
                           line=error.line, column=error.column) from None
+    if shapes is not None:
+        shapes[types] = _shape(tree)
+    return tree
+
+
+@functools.cache
+def _landmark_lexer(parser) -> LandmarkLexer:
+    """A lexer of the parser's own terminals, for lexing a text without parsing it."""
+    return LandmarkLexer(parser.lexer_conf)
+
+
+def _shape(tree: Tree) -> tuple:
+    """A parse tree without its tokens: (rule, children), a token's place None."""
+    return tree.data, tuple(_shape(child) if isinstance(child, Tree) else None for child in tree.children)
+
+
+def _grown(shape: tuple, tokens: Iterator[Token]) -> Tree:
+    """The tree of ``shape`` with ``tokens`` in its tokens' places, in order."""
+    data, children = shape
+    return Tree(data, [next(tokens) if child is None else _grown(child, tokens) for child in children])
 
 
 def _expected(error: UnexpectedInput) -> str:

@@ -59,9 +59,10 @@ if TYPE_CHECKING:
     from .units import LengthUnit
 
 # Points per task: a process pool costs ~0.3 ms per task and Dask ~1-2 ms, against ~10 ms of work per point
-# (DATCOM's run and reading its output): with 4 points that is at most 5 %, and the last task ends within
-# ~40 ms of the others; the cache and the progress follow each task.
-CHUNK = 4
+# (DATCOM's run and reading its output); the last task ends within one task's time of the others, and the
+# cache and the progress follow each task.  Freya's 100 points at --jobs 2, in turns (2026-12-22): 4 points a
+# task 8.4-9.1 ms a point, 8 points 8.0-8.4 ms (12 and 16: 9.1).
+CHUNK = 8
 NOT_KEPT = {-signal.SIGINT, -signal.SIGTERM, -signal.SIGHUP}  # a run stopped from outside is run again
 CACHE_FORMAT = "datcomkit sweep point"
 

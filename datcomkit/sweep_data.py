@@ -40,14 +40,14 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 
 from .errors import DatcomError
-from .output.tidy import FLAGS, REASONS, Record, blocks
+from .output.tidy import FLAGS, REASONS, Block, Record, included, printed_blocks
 from .sweep_spec import Vary, note, unit
 
 if TYPE_CHECKING:
     import xarray
 
     from .card import Card
-    from .output import DatcomOutput
+    from .output import DatcomOutput, Matrix, OutputCase, Page, PageMemo, Table
     from .sweep_run import PointResult, References
 
 STATUSES = ("ok", "rejected", "crashed", "timed_out", "unfinished")  # the flag codes of ``status``, in order
@@ -72,34 +72,72 @@ class Cells:
     flag: np.ndarray
 
     @classmethod
-    def of(cls, output: DatcomOutput) -> Cells:
+    def of(cls, output: DatcomOutput, memo: PageMemo | None = None) -> Cells:
+        """The cells of ``output``; with ``memo`` (the one it was read with), those of each table or matrix the
+        reader handed back as it was at an earlier point are taken from there (the memo keeps them)."""
+        made = memo.cache("sweep_cells") if memo is not None else None
         index: dict[tuple, int] = {}
         kinds: list[Record] = []
-        kind: list[int] = []  # per block: its kind, Mach, altitude and the arrays of its cells
-        scalars: list[tuple[float, float]] = []
-        columns: tuple[list[np.ndarray], ...] = ([], [], [], [], [])  # alpha, delta, delta_asym, value, flag
-        for block in blocks(output):
-            if len(block.value) == 0:
+        kind: list[np.ndarray] = []
+        numbers: list[np.ndarray] = []
+        flags: list[np.ndarray] = []
+        for case, page, printed in included(output):
+            part = _Part.of(printed_blocks(case, page, printed)) if made is None else _known(made, case, page, printed)
+            if part is None:
                 continue
-            first = block.first()
-            key = _kind_key(first)
-            i = index.get(key)
-            if i is None:
-                i = index[key] = len(kinds)
-                kinds.append(first)
-            kind.append(i)
-            scalars.append((block.mach, block.altitude))
-            for column, array in zip(columns, (block.alpha, block.delta, block.delta_asym, block.value, block.flag)):
-                column.append(array)
+            here = []  # each block's index into kinds
+            for kind_key, first in zip(part.keys, part.firsts):
+                i = index.get(kind_key)
+                if i is None:
+                    i = index[kind_key] = len(kinds)
+                    kinds.append(first)
+                here.append(i)
+            kind.append(np.asarray(here, dtype=np.int32)[part.block])
+            numbers.append(part.numbers)
+            flags.append(part.flag)
         if not kinds:
             return cls((), np.zeros(0, dtype=np.int32), np.zeros((0, 6)), np.zeros(0, dtype=np.int8))
-        sizes = [len(value) for value in columns[3]]
+        return cls(tuple(kinds), np.concatenate(kind), np.concatenate(numbers), np.concatenate(flags))
+
+
+@dataclass(frozen=True)
+class _Part:
+    """The cells of one printed table or matrix: per block (a column) its kind's key and first record, per
+    cell its block's index among them, its numbers (as :attr:`Cells.numbers`) and flag."""
+
+    keys: tuple[tuple, ...]
+    firsts: tuple[Record, ...]
+    block: np.ndarray
+    numbers: np.ndarray
+    flag: np.ndarray
+
+    @classmethod
+    def of(cls, printed: list[Block]) -> _Part | None:
+        """The part of the blocks of one table or matrix (None: no cell)."""
+        printed = [block for block in printed if len(block.value)]
+        if not printed:
+            return None
+        firsts = tuple(block.first() for block in printed)
+        sizes = [len(block.value) for block in printed]
         numbers = np.empty((sum(sizes), 6))  # each column joined once, not written block by block
-        numbers[:, :2] = np.repeat(np.asarray(scalars, dtype=float), sizes, axis=0)
-        for j, column in enumerate(columns[:4], start=2):
-            numbers[:, j] = np.concatenate(column)
-        return cls(tuple(kinds), np.repeat(np.asarray(kind, dtype=np.int32), sizes), numbers,
-                   np.concatenate(columns[4]))
+        numbers[:, :2] = np.repeat(np.asarray([(b.mach, b.altitude) for b in printed], dtype=float), sizes, axis=0)
+        for j, name in enumerate(("alpha", "delta", "delta_asym", "value"), start=2):
+            numbers[:, j] = np.concatenate([getattr(block, name) for block in printed])
+        return cls(tuple(_kind_key(first) for first in firsts), firsts,
+                   np.repeat(np.arange(len(printed), dtype=np.int32), sizes), numbers,
+                   np.concatenate([block.flag for block in printed]))
+
+
+def _known(made: dict, case: OutputCase, page: Page, printed: Table | Matrix) -> _Part | None:
+    """The part of a table or matrix from ``made`` (a memo's), made there first when it is not there yet: by the
+    printed object (the reader hands back the same one for the same text at the same line) and its place."""
+    condition = page.condition
+    key = (id(printed), case.number, case.caseid, page.configuration, condition.mach, condition.altitude,
+           condition.units.get("altitude"))
+    known = made.get(key)
+    if known is None or known[0] is not printed:  # the object itself kept with it: its id is not reused
+        known = made[key] = (printed, _Part.of(printed_blocks(case, page, printed)))
+    return known[1]
 
 
 def assemble(card: Card, varies: Sequence[Vary], results: Sequence[PointResult], references: Sequence[References],

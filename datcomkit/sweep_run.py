@@ -348,7 +348,7 @@ def _point(task: Task, executable: Executable | None, job: Job, memo: PageMemo) 
             result = replace(result, status=status, message=message)
     keep = job.keep_output and task.cached is None
     return PointResult(task.index, result if keep else replace(result, output_text=None),
-                       None if output is None else Cells.of(output), _printed(output), task.cached is None)
+                       None if output is None else Cells.of(output, memo), _printed(output), task.cached is None)
 
 
 def _printed(output: DatcomOutput | None) -> dict[tuple[int, str], tuple[float, float]]:

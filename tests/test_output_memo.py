@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import itertools
 
+import numpy as np
 import pytest
 
 from datcomkit import read_card, write_card
@@ -94,6 +95,7 @@ def test_the_memo_keeps_its_size():
 def test_a_sweeps_outputs_read_through_one_memo_are_read_as_alone(datcom_executable):
     """DATCOM's own outputs of Freya at 3 x 3 points of XCG x twist: most pages repeat, none is read otherwise."""
     from datcomkit.runner import execute, find_executable
+    from datcomkit.sweep_data import Cells
     from datcomkit.sweep_spec import card_at, from_api, resolve
 
     card = read_card(SAMPLES / "freya.dcm")
@@ -103,8 +105,15 @@ def test_a_sweeps_outputs_read_through_one_memo_are_read_as_alone(datcom_executa
              for values in itertools.product(*(v.values for v in varies))]
     memo = PageMemo()
     for i, text in enumerate(texts):
-        assert dump(text, f"point {i}", memo) == dump(text, f"point {i}")
+        through, alone = reads_out(text, f"point {i}", memo=memo), reads_out(text, f"point {i}")
+        assert through.model_dump_json() == alone.model_dump_json()
+        cells, cells_alone = Cells.of(through, memo), Cells.of(alone)  # the cells of tables handed back, kept
+        assert repr(cells.kinds) == repr(cells_alone.kinds)  # repr: NaN fields compare unequal
+        for name in ("kind", "numbers", "flag"):
+            got, want = getattr(cells, name), getattr(cells_alone, name)
+            assert got.dtype == want.dtype and np.array_equal(got, want, equal_nan=True), name
     assert memo.hits >= 4 * (len(texts) - 1)  # the pages neither variable changes, at every point after the first
+    assert len(memo.cache("sweep_cells")) > 0
 
 
 def test_the_readers_caches_kept_in_the_memo_start_again_when_full(monkeypatch):

@@ -51,8 +51,9 @@ class PageMemo:
         self.misses = 0
 
     def cache(self, name: str) -> dict:
-        """The reader's cache ``name``, shared by the files read with this memo (emptied when it holds more
-        than :data:`CACHE_ENTRIES`)."""
+        """The cache ``name`` shared by the files read with this memo: the reader's (its ``CACHES``, its parse
+        trees' shapes) or a caller's of what it makes of the pages (a sweep point's cells of a table); emptied
+        when it holds more than :data:`CACHE_ENTRIES`."""
         found = self._caches.setdefault(name, {})
         if len(found) > CACHE_ENTRIES:
             found.clear()

@@ -164,7 +164,8 @@ class OutputBuilder:
         self.devices: dict[str, tuple[float, ...] | None] = {"SYMFLP": None, "ASYFLP": None}  # their DELTA(L)s
         self.short: list[tuple[str, int, int, int, float]] = []  # a page's tables shorter than the schedule
         self.condition_layouts: dict[tuple[str, str, str], tuple[list[float], list[str]]] = {}
-        self.decoded_blocks: dict[tuple[str, tuple[str, ...], str], tuple[Column, dict[str, Column]]] = {}
+        self.decoded_blocks: dict[tuple[str, tuple[str, ...], str],
+                                  tuple[Column, dict[str, Column], dict[int, Table]]] = {}
         self.decoded_matrices: dict[tuple, tuple[Matrix | None, int, int]] = {}
         self.conditions: dict[tuple[tuple[str, str, str], str], FlightCondition] = {}
         self.fltcon_schedules: dict[str, Schedule] = {}
@@ -697,15 +698,19 @@ class OutputBuilder:
                 return None
             made = {name: Column.printed(name, units.get(name, "-"), values, missing, _first_row_only(missing))
                     for name, (values, missing) in zip(names, columns)}
-            decoded = self.decoded_blocks[key] = (made.pop(names[0]), made)  # Columns are immutable: shared
-        index, made = decoded
+            # Columns are immutable: shared; so is the table of a header line (a sweep's points print it there)
+            decoded = self.decoded_blocks[key] = (made.pop(names[0]), made, {})
+        index, made, tables = decoded
         first = first_line + text.count("\n", 0, match.start(1))
         if kind in ("static", "dynamic", "downwash"):
             self._check_alphas(f"{kind} table", index.values, index.missing, first)
         rest_lines = numbered_lines(text[match.end():], first + len(index))
         if row_after(rest_lines) is not None:  # rows beyond a gap, or a garbled row: decode row by row
             return None
-        return Table.trusted(kind=kind, index=index, columns=made, line=header.number), rest_lines
+        table = tables.get(header.number)
+        if table is None:
+            table = tables[header.number] = Table.trusted(kind=kind, index=index, columns=made, line=header.number)
+        return table, rest_lines
 
     def _matrix(self, kind: MatrixKind, name: str, header: Line, body: list[Line],
                 axis: str) -> tuple[Matrix | None, list[Line]]:

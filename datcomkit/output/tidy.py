@@ -154,17 +154,31 @@ def records(output: DatcomOutput, *, broadcast: bool = False) -> Iterator[Record
 
 def blocks(output: DatcomOutput, *, broadcast: bool = False) -> Iterator[Block]:
     """The cells of :func:`records`, a table column (or a matrix) at a time, as arrays."""
+    for case, page, printed in included(output):
+        yield from printed_blocks(case, page, printed, broadcast)
+
+
+def included(output: DatcomOutput) -> Iterator[tuple[OutputCase, Page, Table | Matrix]]:
+    """The tables and matrices :func:`records` holds, with their case and page, in printed order: at each
+    place (case, configuration, Mach, altitude) the first of each kind printed."""
     seen: set[tuple] = set()
     for case, page in _free_air_pages(output):
         place = (case.number, page.configuration or "", page.condition.mach, page.condition.altitude)
         for table in page.tables:
             if _included(table) and (*place, table.kind) not in seen:
                 seen.add((*place, table.kind))
-                yield from _table_blocks(case, page, table, broadcast)
+                yield case, page, table
         for matrix in page.matrices:
             if matrix.kind in MATRIX_NAMES and (*place, matrix.kind) not in seen:
                 seen.add((*place, matrix.kind))
-                yield _matrix_block(case, page, matrix)
+                yield case, page, matrix
+
+
+def printed_blocks(case: OutputCase, page: Page, printed: Table | Matrix, broadcast: bool = False) -> list[Block]:
+    """The blocks of one table (a column each) or matrix of :func:`included`."""
+    if isinstance(printed, Matrix):
+        return [_matrix_block(case, page, printed)]
+    return list(_table_blocks(case, page, printed, broadcast))
 
 
 def unplaced(output: DatcomOutput) -> list[str]:

@@ -184,11 +184,17 @@ def run_sweep(card: Card | str | os.PathLike, vary: Mapping[str, str | Sequence[
     try:
         found = probe(datcom, style, origin) if pool is None or own else pool.submit(probe, datcom, style,
                                                                                     origin).result()
-        tasks, references, cached = _tasks(card, varies, points, found[1].digest, cache, timeout)
+        job = Job((), datcom, style, found[1].digest, timeout, cache is not None, origin)
+        futures: list[Future] = []  # the pool starts on the first points while the later ones' cards are written
+        submit = None if pool is None else lambda chunk: futures.append(pool.submit(run_job, replace(job, tasks=chunk)))
+        try:
+            tasks, references, cached = _tasks(card, varies, points, found[1].digest, cache, timeout, submit)
+        except BaseException:
+            _cancel(futures)
+            raise
         if progress is not None:
             progress(0, len(tasks), cached)
-        job = Job((), datcom, style, found[1].digest, timeout, cache is not None, origin)
-        results = _gather(pool, tasks, job, cache, None if progress is None else
+        results = _gather(pool, futures, tasks, job, cache, None if progress is None else
                           lambda done: progress(done, len(tasks), cached))
     finally:
         if own:
@@ -243,9 +249,10 @@ def _signature(path: Path) -> tuple:
 
 
 def _tasks(card: Card, varies: Sequence[Vary], points: list[tuple], digest: str, cache: str | os.PathLike | None,
-           timeout: float) -> tuple[list[Task], list[References], int]:
+           timeout: float, submit: Callable[[tuple[Task, ...]], None] | None = None,
+           ) -> tuple[list[Task], list[References], int]:
     """Each point's task (its card text, its cached result when the cache has one), its card's references and
-    how many points are cached."""
+    how many points are cached; ``submit`` is given the tasks :data:`CHUNK` by CHUNK as they are made."""
     from .card.writer import SharedGroups, write_card
 
     folder = None if cache is None else Path(cache)
@@ -258,6 +265,8 @@ def _tasks(card: Card, varies: Sequence[Vary], points: list[tuple], digest: str,
         cached += entry is not None
         tasks.append(Task(index, text, entry))
         references.append(_references(point))
+        if submit is not None and (len(tasks) % CHUNK == 0 or len(tasks) == len(points)):
+            submit(tuple(tasks[(len(tasks) - 1) // CHUNK * CHUNK:]))
     return tasks, references, cached
 
 
@@ -277,10 +286,10 @@ def _references(card: Card) -> References:
     return tuple(out)
 
 
-def _gather(pool: Executor | None, tasks: list[Task], job: Job, cache, progress) -> list[PointResult]:
-    """Every task's result, in point order; each fresh one cached as it arrives."""
-    size = CHUNK if pool is not None else 1  # in this process: each point cached as soon as it is done
-    chunks = [replace(job, tasks=tuple(tasks[i:i + size])) for i in range(0, len(tasks), size)]
+def _gather(pool: Executor | None, futures: list[Future], tasks: list[Task], job: Job, cache,
+            progress) -> list[PointResult]:
+    """Every task's result, in point order: those of the ``futures`` the tasks were submitted as to ``pool``, else
+    (no pool) each task run here; each fresh one cached as it arrives."""
     results: list[PointResult] = []
     done = 0
 
@@ -296,19 +305,22 @@ def _gather(pool: Executor | None, tasks: list[Task], job: Job, cache, progress)
 
     if pool is None:
         memo = PageMemo()  # this sweep's own: dropped with it
-        for chunk in chunks:
-            take(run_job(chunk, memo))
+        for task in tasks:  # one at a time: each point cached as soon as it is done
+            take(run_job(replace(job, tasks=(task,)), memo))
     else:
-        futures: list[Future] = [pool.submit(run_job, chunk) for chunk in chunks]
         try:
             for future in as_completed(futures):
                 take(future.result())
         except BaseException:  # an interrupt or a worker's error: the finished points are cached already
-            for future in futures:
-                future.cancel()
+            _cancel(futures)
             raise
     results.sort(key=lambda r: r.index)
     return results
+
+
+def _cancel(futures: list[Future]) -> None:
+    for future in futures:
+        future.cancel()
 
 
 # A worker's pages read, kept from one task to the next: one per thread (a pool's worker process has one; a

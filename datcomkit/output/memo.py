@@ -32,9 +32,10 @@ from .model import Page
 # repeat come back within a few dozen points (a variable swept inside another: every tenth point).
 # 512 of Freya's pages, with their keys' texts, hold 7 MiB.
 PAGES = 512
-# Entries a shared cache of the reader may hold before it starts again empty (a sweep's points keep adding
-# the texts that changed: Freya's add ~40 a point).
-CACHE_ENTRIES = 20_000
+# Entries a shared cache may hold before it starts again empty.  A sweep's points keep adding the texts that
+# changed: Freya's ~2 blocks of rows and ~4 tables' cells a point, ~20 kB (its 100 points: 9.3 MiB in all with
+# the 512 pages); a text comes back within a few dozen points, so 2,000 entries keep hundreds of points' worth.
+CACHE_ENTRIES = 2_000
 
 
 class PageMemo:

@@ -1,9 +1,10 @@
 """Pages read once, for reading many outputs of one card's variations (a sweep's points).
 
 The outputs of a card with a value changed print most pages again as they were: the section and
-wing pages a change of the CG leaves alone, the cases a change of one surface does not touch (Freya's
-XCG x twist sweep prints 6 of its 17 pages byte for byte the same at every point, and 2 more at
-every tenth).  A :class:`PageMemo` given to :func:`~datcomkit.output.reads_out` keeps each page it
+wing pages a change of the CG leaves alone, the cases a change of one surface does not touch (over
+Freya's 10 x 10 XCG x twist sweep, 8 of the 17 pages of its output are byte for byte the same at every
+point, one has 10 versions and one 20: the memo hands back 464 of the 1,000 result pages read).  A
+:class:`PageMemo` given to :func:`~datcomkit.output.reads_out` keeps each page it
 reads by what decides it: the page's text, the line it starts on, its case's number and the state
 the reader carries into the page from the cards echoed before it (the case's alpha schedule, its
 $SYMFLP / $ASYFLP deflections, and the file's last line, which a table shorter than its schedule

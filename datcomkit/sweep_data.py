@@ -298,7 +298,9 @@ def _first(values: np.ndarray) -> np.ndarray:
         return np.zeros(0, dtype=np.int64)
     if values.ndim == 2:
         values = np.where(np.isnan(values), np.inf, values)  # one NaN altitude, equal to itself
-        return np.unique(values, axis=0, return_index=True)[1]
+        # A row is first seen where a run of equal rows starts: only those are sorted (a page's cells share theirs)
+        starts = np.flatnonzero(np.r_[True, np.any(values[1:] != values[:-1], axis=1)])
+        return starts[np.unique(values[starts], axis=0, return_index=True)[1]]
     return np.unique(values, return_index=True)[1]
 
 

@@ -441,3 +441,16 @@ def test_the_summary_says_where_each_spec_was_set_and_the_first_failure_of_each_
     crashed = next(line for line in lines if line.startswith("crashed:"))
     assert crashed.startswith("crashed: 1 point(s), the first at SYNTHS_XCG 0.17: exit status 3")
     assert any(line.startswith("timed out: 1 point(s), the first at SYNTHS_XCG 0.18: still running") for line in lines)
+
+
+def test_the_first_of_each_distinct_row_is_found_as_over_every_row():
+    """sweep_data._first of a 2-D array sorts only the rows where a run of equal rows starts: the same indices
+    as np.unique over every row (NaN equal to NaN), on random arrays of few distinct values."""
+    from datcomkit.sweep_data import _first
+
+    rng = np.random.default_rng(17)
+    for _ in range(300):
+        rows = rng.integers(0, 3, size=(int(rng.integers(1, 60)), 3)).astype(float)
+        rows[rng.random(rows.shape) < 0.1] = np.nan
+        want = np.unique(np.where(np.isnan(rows), np.inf, rows), axis=0, return_index=True)[1]
+        assert np.array_equal(_first(rows), want)

@@ -85,14 +85,7 @@ class Cells:
             part = _Part.of(printed_blocks(case, page, printed)) if made is None else _known(made, case, page, printed)
             if part is None:
                 continue
-            here = []  # each block's index into kinds
-            for kind_key, first in zip(part.keys, part.firsts):
-                i = index.get(kind_key)
-                if i is None:
-                    i = index[kind_key] = len(kinds)
-                    kinds.append(first)
-                here.append(i)
-            kind.append(np.asarray(here, dtype=np.int32)[part.block])
+            kind.append(np.asarray(_indices(part.firsts, index, kinds), dtype=np.int32)[part.block])
             numbers.append(part.numbers)
             flags.append(part.flag)
         if not kinds:
@@ -102,10 +95,9 @@ class Cells:
 
 @dataclass(frozen=True)
 class _Part:
-    """The cells of one printed table or matrix: per block (a column) its kind's key and first record, per
-    cell its block's index among them, its numbers (as :attr:`Cells.numbers`) and flag."""
+    """The cells of one printed table or matrix: per block (a column) its first record, per cell its block's
+    index among them, its numbers (as :attr:`Cells.numbers`) and flag."""
 
-    keys: tuple[tuple, ...]
     firsts: tuple[Record, ...]
     block: np.ndarray
     numbers: np.ndarray
@@ -123,8 +115,7 @@ class _Part:
         numbers[:, :2] = np.repeat(np.asarray([(b.mach, b.altitude) for b in printed], dtype=float), sizes, axis=0)
         for j, name in enumerate(("alpha", "delta", "delta_asym", "value"), start=2):
             numbers[:, j] = np.concatenate([getattr(block, name) for block in printed])
-        return cls(tuple(_kind_key(first) for first in firsts), firsts,
-                   np.repeat(np.arange(len(printed), dtype=np.int32), sizes), numbers,
+        return cls(firsts, np.repeat(np.arange(len(printed), dtype=np.int32), sizes), numbers,
                    np.concatenate([block.flag for block in printed]))
 
 
@@ -202,14 +193,7 @@ class _Cells:
         for point in results:
             if point.cells is None or not len(point.cells.kind):
                 continue
-            local = []
-            for r in point.cells.kinds:
-                key = _kind_key(r)
-                if key not in index:
-                    index[key] = len(kinds)
-                    kinds.append(r)
-                local.append(index[key])
-            parts.append(np.asarray(local, dtype=np.int64)[point.cells.kind])
+            parts.append(np.asarray(_indices(point.cells.kinds, index, kinds), dtype=np.int64)[point.cells.kind])
             numbers.append(point.cells.numbers)
             flags.append(point.cells.flag)
             points.append(np.full(len(point.cells.kind), point.index, dtype=np.int64))
@@ -279,6 +263,19 @@ class _Cells:
             flag[flat] = self.flag[rows][first]
             array.values[...] = value.reshape(array.shape)
             flags.values[...] = flag.reshape(array.shape)
+
+
+def _indices(records: Sequence[Record], index: dict[tuple, int], kinds: list[Record]) -> list[int]:
+    """Each record's index into ``kinds`` by its kind (:func:`_kind_key`), a kind not there yet added with it."""
+    out = []
+    for record in records:
+        key = _kind_key(record)
+        i = index.get(key)
+        if i is None:
+            i = index[key] = len(kinds)
+            kinds.append(record)
+        out.append(i)
+    return out
 
 
 def _kind_key(r: Record) -> tuple:

@@ -194,6 +194,12 @@ class Control(Frozen):
         t = (station - self.span_in) / (self.span_out - self.span_in)
         return self.chord_in + t * (self.chord_out - self.chord_in)
 
+    def hinge_at(self, surface: Surface, station: float) -> float:
+        """The chord fraction of the control's hinge line on ``surface`` at ``station`` [m along the panel]."""
+        chord = surface.section_at(station).chord
+        # A pointed tip (chord 0) or a control wider than its section: the hinge at the leading edge.
+        return max(0.0, 1.0 - self.chord_at(station) / chord) if chord > 0.0 else 0.0
+
 
 class Body(Frozen):
     """The body at its card stations: ``x`` [m, aft], the half-width ``radius`` [m], the cross-section's centre

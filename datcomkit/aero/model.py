@@ -216,6 +216,11 @@ class AeroModel(Frozen):
             return (0.0 if control == "delta_f" else -NOMINAL_TRAVEL, NOMINAL_TRAVEL)
         return min(spans), max(spans)
 
+    def limit(self, control: str) -> float:
+        """The surface's travel [rad]: the largest |deflection| of :meth:`travel`."""
+        low, high = self.travel(control)
+        return max(abs(low), abs(high))
+
     def term(self, name: str, alpha: float, mach: float, delta: float = 0.0) -> float:
         """A term at a point (0 when the model does not have it)."""
         lookup = self.terms.get(name)

@@ -120,13 +120,6 @@ def _ring(surface: Surface, station: float, f0: float, f1: float, count: int, po
     return [(x, -y, z) for x, y, z in ring] if port else ring
 
 
-def hinge_fraction(surface: Surface, control: Control, station: float) -> float:
-    """The chord fraction of ``control``'s hinge line at ``station``."""
-    chord = surface.section_at(station).chord
-    # A pointed tip (chord 0) or a control wider than its section: the hinge at the leading edge.
-    return max(0.0, 1.0 - control.chord_at(station) / chord) if chord > 0.0 else 0.0
-
-
 def _surface_meshes(surface: Surface, controls: Sequence[Control], meshes: dict[str, _Mesh]) -> None:
     """The surface's blocks (both sides when mirrored) into ``meshes``: its own object, its controls' objects."""
     own = meshes.setdefault(SURFACE_OBJECTS[surface.name], _Mesh())
@@ -147,9 +140,9 @@ def _surface_meshes(surface: Surface, controls: Sequence[Control], meshes: dict[
             if control is None:
                 own.loft([_ring(surface, s, 0.0, 1.0, CHORDWISE, port) for s in stations])
                 continue
-            own.loft([_ring(surface, s, 0.0, hinge_fraction(surface, control, s), CHORDWISE, port) for s in stations])
+            own.loft([_ring(surface, s, 0.0, control.hinge_at(surface, s), CHORDWISE, port) for s in stations])
             meshes.setdefault(control.name, _Mesh()).loft(
-                [_ring(surface, s, hinge_fraction(surface, control, s), 1.0, CONTROL_CHORDWISE, port)
+                [_ring(surface, s, control.hinge_at(surface, s), 1.0, CONTROL_CHORDWISE, port)
                  for s in stations])
 
 

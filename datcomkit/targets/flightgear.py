@@ -16,7 +16,6 @@ from __future__ import annotations
 import math
 
 from ..aero.model import AeroModel
-from .ac3d import hinge_fraction
 from .base import environment
 from .jsbsim import eye_point
 
@@ -42,8 +41,7 @@ def flightgear_files(model: AeroModel, name: str, context: dict) -> dict[str, st
 
         for obj, (x0, y0, z0), (x1, y1, z1) in hinges(model.geometry):
             prop, control = SURFACES[obj]
-            low, high = model.travel(control)
-            travel = math.degrees(max(abs(low), abs(high)))
+            travel = math.degrees(model.limit(control))
             animations.append({"object": obj, "property": prop, "factor": context["n"](travel),
                                "x1": x0, "y1": y0, "z1": z0, "x2": x1, "y2": y1, "z2": z1})
         files[f"{folder}/Models/{name}.ac"] = emit_ac3d(model.geometry, model.name, context["banner"])
@@ -72,7 +70,7 @@ def hinges(geometry) -> list[tuple[str, Point, Point]]:
         if surface is None:
             continue
         inner, outer = (surface.point(surface.section_at(station), surface.normal_at(station),
-                                      hinge_fraction(surface, control, station))
+                                      control.hinge_at(surface, station))
                         for station in (control.span_in, control.span_out))
         if control.side == "both":
             out.append((control.name, _port(outer), outer))

@@ -218,12 +218,6 @@ def _table(term: str, lookup: Lookup) -> dict:
     return entry
 
 
-def _limit(model: AeroModel, control: str) -> float:
-    """The surface travel [rad]: the largest |deflection| of :meth:`AeroModel.travel`."""
-    low, high = model.travel(control)
-    return max(abs(low), abs(high))
-
-
 def _sums(model: AeroModel) -> list[dict]:
     """Per coefficient its static and rate sums: lists of products (lists of properties)."""
     out = []
@@ -393,14 +387,14 @@ def emit_jsbsim(model: AeroModel) -> dict[str, str]:
                                                      if aerorp is None else ""),
         "aerorp": _inches(aerorp), "cg": _inches(cg),
         "inertia": {key: number(getattr(model.mass, key) / SLUG_FT2) for key in ("Ix", "Iy", "Iz", "Ixz")},
-        "elevator_limit": number(_limit(model, "delta_e")),
-        "aileron_limit": number(_limit(model, "delta_a")),
-        "rudder_limit": number(_limit(model, "delta_r")),
-        "flap_limit": number(_limit(model, "delta_f")),
-        "flap_norm_gain": number(1.0 / _limit(model, "delta_f")),
-        "elevator_norm_gain": number(1.0 / _limit(model, "delta_e")),
-        "aileron_norm_gain": number(1.0 / _limit(model, "delta_a")),
-        "rudder_norm_gain": number(1.0 / _limit(model, "delta_r")),
+        "elevator_limit": number(model.limit("delta_e")),
+        "aileron_limit": number(model.limit("delta_a")),
+        "rudder_limit": number(model.limit("delta_r")),
+        "flap_limit": number(model.limit("delta_f")),
+        "flap_norm_gain": number(1.0 / model.limit("delta_f")),
+        "elevator_norm_gain": number(1.0 / model.limit("delta_e")),
+        "aileron_norm_gain": number(1.0 / model.limit("delta_a")),
+        "rudder_norm_gain": number(1.0 / model.limit("delta_r")),
         "wing_incidence_deg": _wing_incidence(model),
         "contacts": _contacts(model),
         "pitch_hold": pitch_hold,
@@ -421,7 +415,7 @@ def emit_jsbsim(model: AeroModel) -> dict[str, str]:
 
         engine = jsbsim_engines.plan(model)
     if engine is not None:  # the propeller's thrust, not the law's: no law channel or force, the fuel in the mass
-        context.update(engine=jsbsim_engines.context(engine, number, xml_comment), propeller_law=None,
+        context.update(engine=jsbsim_engines.context(engine), propeller_law=None,
                        banner=context["banner"] + jsbsim_engines.banner_notes(engine))
         if engine.fuel is not None:
             context["emptywt_lbs"] = number((model.mass.mass - engine.fuel) / LB)

@@ -85,13 +85,13 @@ import textwrap
 from dataclasses import dataclass
 
 from ..aero.model import AeroModel
-from ..derive.atmosphere import SEA_LEVEL_DENSITY  # the design point's air
+from ..derive.atmosphere import SEA_LEVEL_DENSITY, SEA_LEVEL_TEMPERATURE, speed_of_sound  # the design point's air
 from ..errors import EmitError
-from ..units import FOOT, INCH, POUND_MASS, STANDARD_GRAVITY
+from ..units import FOOT, INCH, POUND_MASS
 from .base import comment_text
+from .jsbsim import HP, SLUG_FT2, number, xml_comment
 
-HP = 745.7  # W, JSBSim's hptowatts
-SOUND_SPEED_SEA_LEVEL = 340.294  # m/s, U.S. Standard Atmosphere 1976
+SOUND_SPEED_SEA_LEVEL = speed_of_sound(SEA_LEVEL_TEMPERATURE)  # m/s, U.S. Standard Atmosphere 1976
 RAYMER_DIAMETER = 22.0 * INCH  # m per hp^(1/4): Raymer's two-blade propeller
 TIP_SPEED_LIMIT = 950.0 * FOOT  # m/s: Raymer's metal-propeller tip speed (290 m/s)
 PISTON_RPM = 2700.0  # rev/min
@@ -175,7 +175,7 @@ def propeller(kind: str, power: float, speed: float, diameter: float | None, rpm
     if not tip < SOUND_SPEED_SEA_LEVEL:
         raise EmitError(f"the propeller's helical tip speed at the design point is {tip:.4g} m/s (diameter "
                         f"{diameter:.4g} m at {rpm:.5g} rpm, {speed:g} m/s), not below the speed of sound "
-                        f"({SOUND_SPEED_SEA_LEVEL} m/s): give [propulsion] a lower propeller_rpm or a smaller "
+                        f"({SOUND_SPEED_SEA_LEVEL:.1f} m/s): give [propulsion] a lower propeller_rpm or a smaller "
                         "propeller_diameter_m")
     J_d = speed / (n * diameter)
     CP_d = power / (SEA_LEVEL_DENSITY * n ** 3 * diameter ** 5)
@@ -276,17 +276,16 @@ def summary_lines(model: AeroModel) -> list[str]:
     return [f"jsbsim engine: {line}" for line in notes(engine)] if engine is not None else []
 
 
-def context(engine: Engine, number, xml_comment) -> dict:
+def context(engine: Engine) -> dict:
     """The templates' values (JSBSim's units, every number through ``number``) for the engine files and the
     aircraft file's ``<propulsion>``."""
     prop = engine.propeller
     speed = prop.J_design * prop.rpm / 60.0 * prop.diameter  # m/s, the design airspeed
-    slug_ft2 = POUND_MASS * STANDARD_GRAVITY * FOOT  # kg m^2 in one slug ft^2 (1 slug = 1 lbf s^2/ft)
     out = {
         "kind": engine.kind, "file": engine.file, "propeller_file": PROPELLER_FILE,
         "power_watts": number(engine.power), "power_hp": number(engine.power / HP),
         "diameter_in": number(prop.diameter / INCH), "numblades": BLADES,
-        "ixx": number(prop.ixx / slug_ft2),
+        "ixx": number(prop.ixx / SLUG_FT2),
         "rows": [(number(J), number(CT), number(CP)) for J, CT, CP in prop.rows],
         "notes": [xml_comment(line) for line in notes(engine)],
         "design": xml_comment(

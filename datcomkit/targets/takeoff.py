@@ -78,7 +78,7 @@ def plan(model: AeroModel, g: float) -> dict[str, float]:
     qbar = 0.5 * SEA_LEVEL_DENSITY * v_rotate ** 2 * model.S
     cm_de = _slope(model, state, "Cm", "delta_e")
     cm_a = (_moment(model, state, "Cm", STEP) - _moment(model, state, "Cm", -STEP)) / (2.0 * STEP)
-    travel = max(abs(x) for x in model.travel("delta_e"))
+    travel = model.limit("delta_e")
     pitch = qbar * model.cbar * abs(cm_de) / model.mass.Iy  # 1/s^2 per rad of elevator
     stiffness = qbar * model.cbar * abs(cm_a) / model.mass.Iy  # 1/s^2 per rad of alpha: the airframe's own
     if not (pitch > 0.0 and travel > 0.0):
@@ -87,7 +87,7 @@ def plan(model: AeroModel, g: float) -> dict[str, float]:
            "k_theta": (OMEGA ** 2 + stiffness) / pitch / travel * math.copysign(1.0, -cm_de),
            "k_q": 2.0 * ZETA * OMEGA / pitch / travel * math.copysign(1.0, -cm_de)}
     cl_da = _slope(model, state, "Cl", "delta_a")
-    aileron = max(abs(x) for x in model.travel("delta_a"))
+    aileron = model.limit("delta_a")
     roll = qbar * model.b * abs(cl_da) / model.mass.Ix  # 1/s^2 per rad of aileron
     if roll > 0.0 and aileron > 0.0:  # a wing leveller: aileron command = K_phi phi + K_p p
         out.update(k_phi=ROLL_OMEGA ** 2 / roll / aileron * math.copysign(1.0, -cl_da),

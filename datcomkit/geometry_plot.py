@@ -44,8 +44,8 @@ def _control_outlines(geometry: Geometry) -> list[list[tuple[float, float, float
         points = []
         for station, end in ((control.span_in, 0), (control.span_out, 0), (control.span_out, 1), (control.span_in, 1)):
             section = surface.section_at(station)
-            hinge = 1.0 - control.chord_at(station) / section.chord
-            points.append(surface.point(section, surface.normal_at(station), 1.0 if end else hinge))
+            points.append(surface.point(section, surface.normal_at(station),
+                                        1.0 if end else control.hinge_at(surface, station)))
         if control.side in ("both", "right"):
             out.append(points)
         if control.side in ("both", "left"):
@@ -152,31 +152,35 @@ def geometry_image(path: str, kind: str, *, dpi: int = 100) -> tuple[bytes, list
 
     lines: list[str] = []
     marks: dict[str, tuple[float, float]] = {}
+    result = None
     if kind == "card":
         lines.append("no neutral point: a card has no aerodynamic results (give the run's .out)")
         geometry = card_geometry(read_card(path).effective())
     else:
+        from .aero.compiler import compile_model
+        from .derive.stability import stability
+
         output = read_out(path)
-        geometry = card_geometry(output.effective())
+        try:  # compiled once: its geometry is the one drawn (the echoed cards are parsed once)
+            model = compile_model(output)
+            result = stability(model)
+        except DatcomError as error:
+            model = None
+            lines.append(f"no neutral point: {error}")
+        geometry = model.geometry if model is not None and model.geometry is not None else card_geometry(
+            output.effective())
     if geometry.body is None and not geometry.surfaces:
         raise EmitError("nothing to draw: the card describes no body and no lifting surface "
                         f"({'; '.join(geometry.notes)})", file=path)
-    if kind != "card":
-        from . import stability
-
-        try:
-            result = stability(output)  # the output read above: not read and parsed again
-        except DatcomError as error:
-            lines.append(f"no neutral point: {error}")
+    if result is not None:
+        if result.neutral_point_x is None or geometry.cg is None:
+            lines.append("no neutral point: the compiled model gives none")
         else:
-            if result.neutral_point_x is None or geometry.cg is None:
-                lines.append("no neutral point: the compiled model gives none")
-            else:
-                marks[f"neutral point (x {result.neutral_point_x:.4g} m, drawn at ZCG)"] = (
-                    result.neutral_point_x, geometry.cg[1])
-                lines.append(f"neutral point x {result.neutral_point_x:.5g} m (DATCOM's axes), from the compiled "
-                             "model's static stability (`datcomkit stability` without an airframe file)")
-                lines += [f"  {note}" for note in result.notes]
+            marks[f"neutral point (x {result.neutral_point_x:.4g} m, drawn at ZCG)"] = (
+                result.neutral_point_x, geometry.cg[1])
+            lines.append(f"neutral point x {result.neutral_point_x:.5g} m (DATCOM's axes), from the compiled "
+                         "model's static stability (`datcomkit stability` without an airframe file)")
+            lines += [f"  {note}" for note in result.notes]
     if geometry.cg is not None:
         lines.append(f"CG = DATCOM's moment reference (XCG, ZCG): x {geometry.cg[0]:.5g} m, z {geometry.cg[1]:.5g} m")
     lines += [f"note: {note}" for note in geometry.notes]

@@ -184,8 +184,8 @@ def geometry_image(path: str, kind: str, *, dpi: int = 100) -> tuple[bytes, list
     if geometry.cg is not None:
         lines.append(f"CG = DATCOM's moment reference (XCG, ZCG): x {geometry.cg[0]:.5g} m, z {geometry.cg[1]:.5g} m")
     lines += [f"note: {note}" for note in geometry.notes]
-    (x0, x1), (y0, y1), _ = geometry.bounds()
-    title = f"{Path(path).name}: length {x1 - x0:.4g} m, span {y1 - y0:.4g} m (card geometry, DATCOM's axes)"
+    title = (f"{Path(path).name}: length {geometry.length:.4g} m, span {geometry.span:.4g} m (card geometry, "
+             "DATCOM's axes)")
     figure = three_view(geometry, title=title, marks=marks)
     buffer = io.BytesIO()
     figure.savefig(buffer, format="png", dpi=dpi, metadata={"Software": None})

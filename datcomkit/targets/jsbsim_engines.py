@@ -199,13 +199,6 @@ def propeller(kind: str, power: float, speed: float, diameter: float | None, rpm
                      ixx=mass * diameter * diameter / 12.0), defaulted
 
 
-def static_thrust(prop: Propeller, power: float, rho: float = SEA_LEVEL_DENSITY) -> float:
-    """The thrust at rest [N] with the shaft power ``power`` [W]: C_T(0) rho n^2 D^4 at the n where
-    C_P(0) rho n^3 D^5 = power."""
-    n = (power / (prop.CP_static * rho * prop.diameter ** 5)) ** (1.0 / 3.0)
-    return prop.CT_static * rho * n * n * prop.diameter ** 4
-
-
 @dataclass(frozen=True)
 class Engine:
     """What the JSBSim aircraft flies in place of the thrust law: the engine, its propeller and fuel [kg]."""

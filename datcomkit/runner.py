@@ -69,6 +69,7 @@ QUOTED = 3  # lines of DATCOM's own messages a status message quotes
 STDERR_CHARACTERS = 300  # of a crashed run's standard error, quoted in its message
 # DATCOM's last line, as grammars/out.lark's END_OF_JOB has it: asked only of a text the reader refused.
 _END_OF_JOB = re.compile(r"^1 END OF JOB\.", re.MULTILINE)
+READ_STATUSES = ("ok", "rejected", "unfinished")  # the statuses of a clean exit, which its output decides
 
 
 @dataclass(frozen=True)
@@ -161,8 +162,30 @@ def run_text(card_text: str, executable: Executable, *, timeout: float = DEFAULT
     failures are the result's status; :class:`RunError` only when the executable cannot be started
     or the text holds a character Latin-1 has not.
     """
-    return _execute(_encoded(card_text), executable, timeout=timeout, name=name,
-                    source=f"<DATCOM output of {name}>")[0]
+    return classified(run_unread(card_text, executable, timeout=timeout, name=name), f"<DATCOM output of {name}>")[0]
+
+
+def run_unread(card_text: str, executable: Executable, *, timeout: float = DEFAULT_TIMEOUT,
+               name: str = "card") -> RunResult:
+    """DATCOM's run of ``card_text`` as :func:`run_text` makes it, its printed output not read yet: a run that
+    exited 0 and printed an output is "ok" until :func:`classified` reads it.  (A sweep runs a few points
+    first and reads them after: runs and reads taking turns slow each other down.)"""
+    return _run(_encoded(card_text), executable, timeout=timeout, name=name)
+
+
+def classified(result: RunResult, source: str | None = None,
+               memo: PageMemo | None = None) -> tuple[RunResult, DatcomOutput | None]:
+    """``result`` with the status and message its printed output gives (:func:`classify`), and the output read;
+    as it is, with None, when it has no output to read (a crash, a timeout, no output file).
+
+    The output is read when DATCOM exited 0 after printing it: the status "ok" of :func:`run_unread`, or one
+    an earlier reading gave (rejected, unfinished: a cached result is read again as a fresh one would be).
+    ``source`` and ``memo`` as :func:`~datcomkit.output.reads_out` takes them.
+    """
+    if result.output_text is None or result.status not in READ_STATUSES:
+        return result, None
+    status, message, output = classify(result.output_text, source, memo)
+    return replace(result, status=status, message=message), output
 
 
 @dataclass(frozen=True)
@@ -192,8 +215,8 @@ def execute(card: str | os.PathLike | Card, executable: Executable, *, timeout: 
     output in its diagnostics (default ``<DATCOM output of CARD>``); ``memo`` as
     :func:`~datcomkit.output.reads_out` takes it."""
     label, data, name = _card(card)
-    result, output = _execute(data, executable, timeout=timeout, name=name,
-                              source=source or f"<DATCOM output of {label}>", memo=memo)
+    result, output = classified(_run(data, executable, timeout=timeout, name=name),
+                                source or f"<DATCOM output of {label}>", memo)
     return Execution(card=label, result=result, output=output)
 
 
@@ -255,9 +278,8 @@ def card_file_name(name: str) -> str:
     return ("card" if stem.lower() == "datcom" else stem) + ".dcm"
 
 
-def _execute(data: bytes, executable: Executable, *, timeout: float, name: str, source: str,
-             memo: PageMemo | None = None) -> tuple[RunResult, DatcomOutput | None]:
-    """Run ``executable`` on the card ``data`` in a fresh folder; the result and the output read."""
+def _run(data: bytes, executable: Executable, *, timeout: float, name: str) -> RunResult:
+    """Run ``executable`` on the card ``data`` in a fresh folder (its output not read: :func:`run_unread`)."""
     card = card_file_name(name)
     folder = tempfile.mkdtemp(prefix="datcomkit-run-")
     try:
@@ -272,20 +294,17 @@ def _execute(data: bytes, executable: Executable, *, timeout: float, name: str, 
         style = found[1] if found is not None else executable.style
         if returncode is None:
             return RunResult("timed_out", text, f"still running after {timeout:g} s (timeout= / --timeout gives "
-                             "more); its processes were killed", None, seconds, style), None
+                             "more); its processes were killed", None, seconds, style)
         if returncode != 0:
-            return RunResult("crashed", text, _exit_words(returncode) + _quoted(said), returncode,
-                             seconds, style), None
+            return RunResult("crashed", text, _exit_words(returncode) + _quoted(said), returncode, seconds, style)
         if found is None:
             return RunResult("crashed", None, "it exited 0 but wrote no printed output (looked for "
-                             f"{_looked_for(card, executable.style)})" + _quoted(said), returncode,
-                             seconds, None), None
+                             f"{_looked_for(card, executable.style)})" + _quoted(said), returncode, seconds, None)
         if text is None:
             return RunResult("crashed", None, f"its output {os.path.basename(found[0])} is {size / 2 ** 20:.0f} MiB, "
                              f"more than the {MAX_INPUT_BYTES / 2 ** 20:g} MiB datcomkit reads", returncode,
-                             seconds, style), None
-        status, message, output = classify(text, source, memo)
-        return RunResult(status, text, message, returncode, seconds, style), output
+                             seconds, style)
+        return RunResult("ok", text, "", returncode, seconds, style)  # "ok" until classified() reads it
     finally:
         shutil.rmtree(folder, ignore_errors=True)
 
@@ -317,7 +336,8 @@ def _start(command: list[str], folder: str, card: str, timeout: float,
 
 
 def _wait(process: subprocess.Popen, timeout: float) -> int | None:
-    """The exit status of ``process``, or None when it still ran after ``timeout`` seconds (its group killed).
+    """The exit status of ``process``, or None when it still ran after ``timeout`` seconds (the caller kills its
+    group: :func:`_kill_group`).
 
     Popen.wait with a timeout polls, sleeping 0.5, 1, 2, 4 ... ms between looks, which added 2.5-8 ms to
     every run of a few milliseconds (a third of a sweep point's time).  On Linux the process's pidfd is
@@ -332,8 +352,7 @@ def _wait(process: subprocess.Popen, timeout: float) -> int | None:
         try:
             ready = select.poll()
             ready.register(pidfd, select.POLLIN)
-            if not ready.poll(timeout * 1000.0):  # still running: its group killed, reaped
-                _kill_group(process)
+            if not ready.poll(timeout * 1000.0):  # still running
                 return None
         finally:
             os.close(pidfd)

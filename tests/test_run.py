@@ -20,8 +20,8 @@ from click.testing import CliRunner
 import datcomkit
 from datcomkit.cli import main
 from datcomkit.errors import RunError, Severity
-from datcomkit.runner import (CARD_STEM, DEFAULT_TIMEOUT, Executable, card_file_name, execute, find_executable,
-                              run_text)
+from datcomkit.runner import (CARD_STEM, DEFAULT_TIMEOUT, Executable, RunResult, card_file_name, classified, execute,
+                              find_executable, run_text, run_unread)
 from tests.conftest import CORPUS, SAMPLES
 
 FREYA = SAMPLES / "freya.out"  # what the real DATCOM prints for samples/freya.dcm, byte for byte
@@ -140,6 +140,13 @@ def test_a_rejected_card_returns_its_output_and_a_card_with_no_case_is_an_error(
     result = run_text(" $FLTCON NMACH=1.0, MACH(1)=0.3$\nFOOBAR\n", find_executable(datcom_executable))
     assert result.status == "rejected" and "FOOBAR ** ILLEGAL CONTROL CARD" in result.message
     assert run_text("", find_executable(datcom_executable)).status == "rejected"
+    unread = run_unread(" $FLTCON NMACH=1.0, MACH(1)=0.3$\nFOOBAR\n", find_executable(datcom_executable))
+    assert unread.status == "ok" and unread.message == ""  # a clean exit: its output decides, once read
+    read, output = classified(unread, "<run>")
+    assert (read.status, read.message, read.output_text) == (result.status, result.message, unread.output_text)
+    assert output is not None and output.diagnostics[0].file == "<run>"
+    crashed = RunResult("crashed", unread.output_text, "exit status 3", 3, 0.1, "argument")
+    assert classified(crashed) == (crashed, None)  # a crash's output is not read: the crash is the status
     with pytest.raises(RunError, match=r"^<card text>: DATCOM rejected the card: it ran no case"):
         datcomkit.run("\n", datcom=datcom_executable)
 

@@ -33,21 +33,22 @@ from __future__ import annotations
 import itertools
 import math
 from collections.abc import Callable, Sequence
-from dataclasses import dataclass, replace
+from dataclasses import dataclass
 from pathlib import PurePath
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING, Any, NamedTuple
 
 import numpy as np
 
 from .errors import DatcomError
-from .output.tidy import FLAGS, REASONS, Block, Record, included, printed_blocks
+from .output.model import Matrix
+from .output.tidy import FLAGS, REASONS, Block, Record, included, printed_blocks, table_cells, variable_name
 from .sweep_spec import Vary, note, unit
 
 if TYPE_CHECKING:
     import xarray
 
     from .card import Card
-    from .output import DatcomOutput, Matrix, OutputCase, Page, PageMemo, Table
+    from .output import DatcomOutput, OutputCase, Page, PageMemo, Table
     from .sweep_run import PointResult, References
 
 STATUSES = ("ok", "rejected", "crashed", "timed_out", "unfinished")  # the flag codes of ``status``, in order
@@ -57,16 +58,29 @@ DERIVED = ("CLa", "Cma", "static_margin", "x_np")
 POINT_VARIABLES = ("status", "message", "seconds")
 
 
+class CellKind(NamedTuple):
+    """What the cells of one table column (or one matrix) share: the fields of a tidy :class:`Record` but its
+    place and numbers."""
+
+    case: int
+    caseid: str
+    configuration: str
+    altitude_unit: str
+    variable: str
+    datcom_name: str
+    kind: str
+    unit: str
+
+
 @dataclass(frozen=True)
 class Cells:
     """A point's tidy records (:func:`datcomkit.output.tidy.records`) column by column, cheap to pickle.
 
-    ``kinds`` holds one record per distinct (case, caseid, configuration, altitude unit, variable, name,
-    table, unit) — its numbers are those of its first cell —, ``kind`` each cell's index into it, and
-    the arrays each cell's Mach, altitude, alpha, delta, delta_asym, value and flag.
+    ``kinds`` holds each distinct :class:`CellKind` of the point's cells, ``kind`` each cell's index into it,
+    and the arrays each cell's Mach, altitude, alpha, delta, delta_asym, value and flag.
     """
 
-    kinds: tuple[Record, ...]
+    kinds: tuple[CellKind, ...]
     kind: np.ndarray
     numbers: np.ndarray  # (n, 6): mach, altitude, alpha, delta, delta_asym, value
     flag: np.ndarray
@@ -76,32 +90,55 @@ class Cells:
         """The cells of ``output``; with ``memo`` (the one it was read with), those of each table or matrix the
         reader handed back as it was at an earlier point are taken from there (the memo keeps them)."""
         made = memo.cache("sweep_cells") if memo is not None else None
-        index: dict[tuple, int] = {}
-        kinds: list[Record] = []
+        index: dict[CellKind, int] = {}
+        kinds: list[CellKind] = []
         kind: list[np.ndarray] = []
         numbers: list[np.ndarray] = []
         flags: list[np.ndarray] = []
         for case, page, printed in included(output):
-            part = _Part.of(printed_blocks(case, page, printed)) if made is None else _known(made, case, page, printed)
+            part = _Part.of_printed(case, page, printed) if made is None else _known(made, case, page, printed)
             if part is None:
                 continue
-            kind.append(np.asarray(_indices(part.firsts, index, kinds), dtype=np.int32)[part.block])
+            kind.append(np.asarray(_indices(part.kinds, index, kinds), dtype=np.int32)[part.block])
             numbers.append(part.numbers)
             flags.append(part.flag)
         if not kinds:
             return cls((), np.zeros(0, dtype=np.int32), np.zeros((0, 6)), np.zeros(0, dtype=np.int8))
+        if memo is not None:  # the points' equal kinds one object: a job's points pickle each kind once
+            shared = memo.cache("sweep_kinds")
+            kinds = [shared.setdefault(k, k) for k in kinds]
         return cls(tuple(kinds), np.concatenate(kind), np.concatenate(numbers), np.concatenate(flags))
 
 
 @dataclass(frozen=True)
 class _Part:
-    """The cells of one printed table or matrix: per block (a column) its first record, per cell its block's
-    index among them, its numbers (as :attr:`Cells.numbers`) and flag."""
+    """The cells of one printed table or matrix: per block (a column) its kind, per cell its block's index among
+    them, its numbers (as :attr:`Cells.numbers`) and flag."""
 
-    firsts: tuple[Record, ...]
+    kinds: tuple[CellKind, ...]
     block: np.ndarray
     numbers: np.ndarray
     flag: np.ndarray
+
+    @classmethod
+    def of_printed(cls, case: OutputCase, page: Page, printed: Table | Matrix) -> _Part | None:
+        """The part of one table or matrix of :func:`~datcomkit.output.tidy.included` (None: no cell): a table
+        over alpha or delta from its columns at once, a matrix or the aileron table from its blocks."""
+        if isinstance(printed, Matrix) or printed.kind == "roll":
+            return cls.of(printed_blocks(case, page, printed))
+        cells = table_cells(printed)
+        columns, rows = cells.value.shape
+        if not columns or not rows:
+            return None
+        condition = page.condition
+        numbers = np.full((columns * rows, 6), math.nan)
+        numbers[:, :2] = np.asarray([condition.mach, condition.altitude], dtype=float)
+        numbers[:, _COLUMN[cells.axis]] = np.tile(cells.index, columns)
+        numbers[:, 5] = cells.value.ravel()
+        shared = (case.number, case.caseid or "", page.configuration or "", condition.units.get("altitude", ""))
+        kinds = tuple(CellKind(*shared, variable_name(name), name, printed.kind, unit)
+                      for name, unit in zip(cells.names, cells.units))
+        return cls(kinds, np.repeat(np.arange(columns, dtype=np.int32), rows), numbers, cells.flag.ravel())
 
     @classmethod
     def of(cls, printed: list[Block]) -> _Part | None:
@@ -109,13 +146,14 @@ class _Part:
         printed = [block for block in printed if len(block.value)]
         if not printed:
             return None
-        firsts = tuple(block.first() for block in printed)
+        kinds = tuple(CellKind(b.case, b.caseid, b.configuration, b.altitude_unit, b.variable, b.datcom_name, b.kind,
+                               b.unit) for b in printed)
         sizes = [len(block.value) for block in printed]
         numbers = np.empty((sum(sizes), 6))  # each column joined once, not written block by block
         numbers[:, :2] = np.repeat(np.asarray([(b.mach, b.altitude) for b in printed], dtype=float), sizes, axis=0)
         for j, name in enumerate(("alpha", "delta", "delta_asym", "value"), start=2):
             numbers[:, j] = np.concatenate([getattr(block, name) for block in printed])
-        return cls(firsts, np.repeat(np.arange(len(printed), dtype=np.int32), sizes), numbers,
+        return cls(kinds, np.repeat(np.arange(len(printed), dtype=np.int32), sizes), numbers,
                    np.concatenate([block.flag for block in printed]))
 
 
@@ -127,7 +165,7 @@ def _known(made: dict, case: OutputCase, page: Page, printed: Table | Matrix) ->
            condition.units.get("altitude"))
     known = made.get(key)
     if known is None or known[0] is not printed:  # the object itself kept with it: its id is not reused
-        known = made[key] = (printed, _Part.of(printed_blocks(case, page, printed)))
+        known = made[key] = (printed, _Part.of_printed(case, page, printed))
     return known[1]
 
 
@@ -146,9 +184,7 @@ def assemble(card: Card, varies: Sequence[Vary], results: Sequence[PointResult],
     shape = tuple(len(v.values) for v in varies)
     keys = list(itertools.product(*(v.values for v in varies)))
     cells = _Cells.join(results)
-    picked = cells.representatives()
-    points = cells.point[picked]
-    groups = [(keys[p], [cells.record(i) for i in picked[points == p]]) for p in np.unique(points)]
+    groups = [(keys[point], records) for point, records in cells.representatives()]
     title = PurePath(card.source).name if card.source else "a card"
     dataset = from_records(groups, leading=[(v.name, list(v.values)) for v in varies], source=f"sweep of {title}")
     cells.fill(dataset, shape)
@@ -178,70 +214,128 @@ def assemble(card: Card, varies: Sequence[Vary], results: Sequence[PointResult],
 _COLUMN = {"mach": 0, "alpha": 2, "delta": 3, "delta_asym": 4}  # of Cells.numbers; 1 altitude, 5 value
 
 
-class _Cells:
-    """Every point's cells end to end, their kinds one table (first seen first), ``point`` each cell's point."""
+@dataclass(frozen=True)
+class _Layout:
+    """The points whose cells are laid out alike: the same kinds, in the same order, at the same places (Mach,
+    altitude, alpha, delta, delta_asym); only their values and flags differ.  Its cells are
+    ``_Cells``' template cells ``start`` to ``stop``; ``points`` its points, ascending, and ``value`` and ``flag``
+    (a row per point, a column per cell) theirs."""
 
-    def __init__(self, kinds: list[Record], kind: np.ndarray, numbers: np.ndarray, flag: np.ndarray,
-                 point: np.ndarray):
-        self.kinds, self.kind, self.numbers, self.flag, self.point = kinds, kind, numbers, flag, point
+    start: int
+    stop: int
+    points: np.ndarray
+    value: np.ndarray
+    flag: np.ndarray
+
+
+class _Cells:
+    """Every point's cells, each layout's once: a sweep's points mostly print the same tables at the same places
+    (a point that sets the alpha schedule does not), so each layout's places are found once and its points'
+    values placed together.
+
+    ``kinds`` one table of the kinds of every point (first seen first); per template cell (each layout's cells
+    end to end, the layouts in the order of their first points) its ``kind`` (an index into ``kinds``) and
+    ``places`` (Mach, altitude, alpha, delta, delta_asym); ``layouts`` which cells and points each layout holds.
+    """
+
+    def __init__(self, kinds: list[CellKind], kind: np.ndarray, places: np.ndarray, layouts: list[_Layout]):
+        self.kinds, self.kind, self.places, self.layouts = kinds, kind, places, layouts
 
     @classmethod
     def join(cls, results: Sequence[PointResult]) -> _Cells:
-        index: dict[tuple, int] = {}
-        kinds: list[Record] = []
-        parts, numbers, flags, points = [], [], [], []
+        index: dict[CellKind, int] = {}
+        kinds: list[CellKind] = []
+        found: list[tuple[Cells, list[int]]] = []  # each layout's first point's cells, and its points
+        alike: dict[tuple, list[tuple[Cells, list[int]]]] = {}  # the layouts by a signature of theirs
         for point in results:
-            if point.cells is None or not len(point.cells.kind):
+            cells = point.cells
+            if cells is None or not len(cells.kind):
                 continue
-            parts.append(np.asarray(_indices(point.cells.kinds, index, kinds), dtype=np.int64)[point.cells.kind])
-            numbers.append(point.cells.numbers)
-            flags.append(point.cells.flag)
-            points.append(np.full(len(point.cells.kind), point.index, dtype=np.int64))
-        if not parts:
-            return cls([], np.zeros(0, np.int64), np.zeros((0, 6)), np.zeros(0, np.int8), np.zeros(0, np.int64))
-        return cls(kinds, np.concatenate(parts), np.concatenate(numbers), np.concatenate(flags),
-                   np.concatenate(points))
+            # Looked up by signature, not compared with every layout (a sweep of the schedule is a layout a point):
+            # the places' bits summed as integers, as _alike compares them
+            signature = (len(cells.kind), cells.kinds, cells.numbers[:, :5].view(np.int64).sum(axis=0).tobytes())
+            candidates = alike.setdefault(signature, [])
+            same = next((points for first, points in candidates if _alike(first, cells)), None)
+            if same is None:
+                candidates.append((cells, [point.index]))
+                found.append(candidates[-1])
+            else:
+                same.append(point.index)
+        by_index = {point.index: point.cells for point in results}
+        kind, places, layouts, start = [], [], [], 0
+        for first, points in found:
+            kind.append(np.asarray(_indices(first.kinds, index, kinds), dtype=np.int64)[first.kind])
+            places.append(first.numbers[:, :5])
+            stop = start + len(first.kind)
+            layouts.append(_Layout(start, stop, np.asarray(points, dtype=np.int64),
+                                   np.stack([by_index[p].numbers[:, 5] for p in points]),
+                                   np.stack([by_index[p].flag for p in points])))
+            start = stop
+        if not layouts:
+            return cls([], np.zeros(0, np.int64), np.zeros((0, 5)), [])
+        return cls(kinds, np.concatenate(kind), np.concatenate(places), layouts)
 
-    def record(self, i: int) -> Record:
-        mach, altitude, alpha, delta, asym, value = (float(x) for x in self.numbers[i])
-        return replace(self.kinds[self.kind[i]], mach=mach, altitude=altitude, alpha=alpha, delta=delta,
-                       delta_asym=asym, value=value, flag=int(self.flag[i]))
+    def _layout_of(self) -> np.ndarray:
+        """Each template cell's layout (an index into ``layouts``)."""
+        return np.repeat(np.arange(len(self.layouts)), [layout.stop - layout.start for layout in self.layouts])
 
-    def _per_cell(self, key: Callable[[Record], Any]) -> np.ndarray:
-        """A code per cell: equal ``key`` of their kinds, equal codes."""
+    def _record(self, i: int, layout: _Layout, row: int) -> Record:
+        """Template cell ``i`` at its layout's point ``row`` as a tidy record."""
+        mach, altitude, alpha, delta, asym = (float(x) for x in self.places[i])
+        k = self.kinds[self.kind[i]]
+        return Record(k.case, k.caseid, k.configuration, mach, altitude, k.altitude_unit, alpha, delta, asym,
+                      k.variable, k.datcom_name, k.kind, k.unit, float(layout.value[row, i - layout.start]),
+                      int(layout.flag[row, i - layout.start]))
+
+    def _per_cell(self, key: Callable[[CellKind], Any]) -> np.ndarray:
+        """A code per template cell: equal ``key`` of their kinds, equal codes."""
         return _codes([key(r) for r in self.kinds])[self.kind]
 
-    def representatives(self) -> np.ndarray:
-        """The cells from which from_records builds the coordinates, the configurations (in order, with the
-        last CASEID), the variables (their first record, units and axes) and their attributes of all cells:
-        the first cell of each configuration, variable, variable and unit, Mach number, altitude and unit,
-        alpha, delta and delta_asym, the first of each variable on each axis, the last of each configuration."""
+    def representatives(self) -> list[tuple[int, list[Record]]]:
+        """The records, by point in point order, from which from_records builds the coordinates, the
+        configurations (in order, with the last CASEID), the variables (their first record, units and axes) and
+        their attributes of all cells: the first cell of each configuration, variable, variable and unit, Mach
+        number, altitude and unit, alpha, delta and delta_asym, the first of each variable on each axis (each at
+        its layout's first point: where it is first seen), the last of each configuration (at its layout's last
+        point: where it is last seen)."""
         if not len(self.kind):
-            return np.zeros(0, dtype=np.int64)
+            return []
         config = self._per_cell(lambda r: (r.case, r.configuration))
         variable = self._per_cell(lambda r: r.variable)
-        picked = [_first(config), len(config) - 1 - _first(config[::-1]), _first(variable),
-                  _first(self._per_cell(lambda r: (r.variable, r.unit))),
-                  _first(np.column_stack([self.numbers[:, :2], self._per_cell(lambda r: r.altitude_unit)]))]
+        firsts = [_first(config), _first(variable), _first(self._per_cell(lambda r: (r.variable, r.unit))),
+                  _first(np.column_stack([self.places[:, :2], self._per_cell(lambda r: r.altitude_unit)]))]
         for column in (2, 3, 4):  # alpha, delta, delta_asym
-            present = np.flatnonzero(~np.isnan(self.numbers[:, column]))
-            picked += [present[_first(self.numbers[present, column])], present[_first(variable[present])]]
-        return np.unique(np.concatenate(picked))
+            present = np.flatnonzero(~np.isnan(self.places[:, column]))
+            firsts += [present[_first(self.places[present, column])], present[_first(variable[present])]]
+        by_last = sorted(range(len(self.layouts)), key=lambda g: self.layouts[g].points[-1])
+        order = np.concatenate([np.arange(self.layouts[g].start, self.layouts[g].stop) for g in by_last])
+        lasts = order[len(order) - 1 - _first(config[order][::-1])]
+        layout_of = self._layout_of()
+        picked: dict[int, dict[int, Record]] = {}  # point -> template cell -> its record there
+        for cells, row in ((np.concatenate(firsts), 0), (lasts, -1)):
+            for i in np.unique(cells).tolist():
+                layout = self.layouts[layout_of[i]]
+                point = int(layout.points[row])
+                picked.setdefault(point, {})[i] = self._record(i, layout, row % len(layout.points))
+        return [(point, [records[i] for i in sorted(records)]) for point, records in sorted(picked.items())]
 
     def fill(self, dataset: xarray.Dataset, shape: tuple[int, ...]) -> None:
-        """Every cell's value and flag into ``dataset`` (built by from_records from the representatives)."""
+        """Every cell's value and flag into ``dataset`` (built by from_records from the representatives): per
+        variable and layout, the places of the layout's cells found once, its points' values put there at once
+        (a point's index is its row-major place on the leading dimensions)."""
+        from .output.dataset import altitude_factors
         from .units import printed_to_si
 
         if not len(self.kind):
             return
-        altitude_units = {r.altitude_unit for r in self.kinds}
-        altitude = self.numbers[:, 1] * np.asarray(
-            [printed_to_si(r.altitude_unit)[1] if len(altitude_units) > 1 else 1.0 for r in self.kinds])[self.kind]
+        factor = altitude_factors({r.altitude_unit for r in self.kinds})  # the cases' DIM differ: all in metres
+        altitude = self.places[:, 1] * np.asarray([factor[r.altitude_unit] for r in self.kinds])[self.kind]
         variables = dataset.variables  # Variables, not DataArrays: a DataArray is built at every dataset[name]
         configs = {(int(c), str(n)): i for i, (c, n) in enumerate(zip(variables["case"].values,
                                                                      variables["configuration"].values))}
         config = np.asarray([configs[(r.case, r.configuration)] for r in self.kinds], dtype=np.int64)[self.kind]
-        lead = np.unravel_index(self.point, shape) if shape else ()
+        layout_of = self._layout_of()
+        count = math.prod(shape)
         variable = self._per_cell(lambda r: r.variable)
         order = np.argsort(variable, kind="stable")  # by variable, in printed order
         starts = [0, *(np.flatnonzero(np.diff(variable[order])) + 1).tolist(), len(order)]
@@ -251,35 +345,46 @@ class _Cells:
             array, flags = variables[name], variables[f"{name}_flag"]
             units = {self.kinds[k].unit for k in np.unique(self.kind[rows])}
             scale = (np.asarray([printed_to_si(r.unit)[1] for r in self.kinds])[self.kind[rows]]
-                     if len(units) > 1 else 1.0)
-            index = [axis[rows] for axis in lead] + [config[rows]]
+                     if len(units) > 1 else np.ones(len(rows)))
+            inner_shape = array.shape[len(shape):]
+            index = [config[rows]]
             for dim in array.dims[len(shape) + 1:]:
-                values = altitude[rows] if dim == "altitude" else self.numbers[rows, _COLUMN[dim]]
+                values = altitude[rows] if dim == "altitude" else self.places[rows, _COLUMN[dim]]
                 index.append(_positions(variables[dim].values, values))
-            flat, first = np.unique(np.ravel_multi_index(index, array.shape), return_index=True)
-            value = np.full(array.size, np.nan)
-            flag = np.full(array.size, NOT_COMPUTED, dtype=np.int8)
-            value[flat] = (self.numbers[rows, 5] * scale)[first]
-            flag[flat] = self.flag[rows][first]
+            inner = np.ravel_multi_index(index, inner_shape)
+            value = np.full((count, math.prod(inner_shape)), np.nan)
+            flag = np.full(value.shape, NOT_COMPUTED, dtype=np.int8)
+            for g in np.unique(layout_of[rows]).tolist():
+                layout, mine = self.layouts[g], layout_of[rows] == g
+                places, columns, factor = inner[mine], rows[mine] - self.layouts[g].start, scale[mine]
+                if len(places) > 1 and np.bincount(places).max() > 1:  # a place printed twice: the first printed kept
+                    places, first = np.unique(places, return_index=True)
+                    columns, factor = columns[first], factor[first]
+                at = np.ix_(layout.points, places)
+                value[at] = layout.value[:, columns] * factor
+                flag[at] = layout.flag[:, columns]
             array.values[...] = value.reshape(array.shape)
             flags.values[...] = flag.reshape(array.shape)
 
 
-def _indices(records: Sequence[Record], index: dict[tuple, int], kinds: list[Record]) -> list[int]:
-    """Each record's index into ``kinds`` by its kind (:func:`_kind_key`), a kind not there yet added with it."""
+def _alike(a: Cells, b: Cells) -> bool:
+    """Whether two points' cells are laid out alike (:class:`_Layout`)."""
+    # The places compared bit for bit (as integers): a NaN place (no such axis) is equal to itself
+    return (len(a.kind) == len(b.kind) and a.kinds == b.kinds and np.array_equal(a.kind, b.kind)
+            and np.array_equal(a.numbers[:, :5].view(np.int64), b.numbers[:, :5].view(np.int64)))
+
+
+def _indices(these: Sequence[CellKind], index: dict[CellKind, int], kinds: list[CellKind]) -> list[int]:
+    """Each of ``these`` kinds' index into ``kinds`` (``index``: kind -> its index there), a kind not there yet
+    added."""
     out = []
-    for record in records:
-        key = _kind_key(record)
-        i = index.get(key)
+    for kind in these:
+        i = index.get(kind)
         if i is None:
-            i = index[key] = len(kinds)
-            kinds.append(record)
+            i = index[kind] = len(kinds)
+            kinds.append(kind)
         out.append(i)
     return out
-
-
-def _kind_key(r: Record) -> tuple:
-    return (r.case, r.caseid, r.configuration, r.altitude_unit, r.variable, r.datcom_name, r.kind, r.unit)
 
 
 def _codes(values: list) -> np.ndarray:
@@ -293,12 +398,14 @@ def _first(values: np.ndarray) -> np.ndarray:
     to NaN)."""
     if not len(values):
         return np.zeros(0, dtype=np.int64)
+    # A value is first seen where a run of equal values starts: only those are sorted (a table column's cells share
+    # their kind, a page's their Mach number and altitude)
     if values.ndim == 2:
         values = np.where(np.isnan(values), np.inf, values)  # one NaN altitude, equal to itself
-        # A row is first seen where a run of equal rows starts: only those are sorted (a page's cells share theirs)
         starts = np.flatnonzero(np.r_[True, np.any(values[1:] != values[:-1], axis=1)])
         return starts[np.unique(values[starts], axis=0, return_index=True)[1]]
-    return np.unique(values, return_index=True)[1]
+    starts = np.flatnonzero(np.r_[True, values[1:] != values[:-1]])
+    return starts[np.unique(values[starts], return_index=True)[1]]
 
 
 def _positions(axis: np.ndarray, values: np.ndarray) -> np.ndarray:

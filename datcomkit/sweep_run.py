@@ -7,23 +7,28 @@ returns the dataset of :mod:`datcomkit.sweep_data` (the schema of ``output.to_xa
 swept variables as leading dimensions, each point's status and message, Cma, the static margin and
 the neutral point).
 
-Execution: points are sent in chunks of :data:`CHUNK` to one top-level worker function
-(:func:`run_job`: run, read and flatten to tidy records, all in the worker; the parent only
-assembles); ``executor`` is any :class:`concurrent.futures.Executor` (a Dask cluster's through
-``client.get_executor()``); without one, ``jobs`` > 1 makes a process pool and ``jobs`` = 1 runs in
+Execution: points are sent in jobs of about :data:`CHUNK` (:func:`job_ends`) to one top-level worker function
+(:func:`run_job`: the job's runs, then their outputs read and flattened to tidy records, all in the
+worker; the parent only assembles); ``executor`` is any :class:`concurrent.futures.Executor` (a Dask
+cluster's through ``client.get_executor()``); without one, ``jobs`` > 1 makes a process pool and ``jobs`` = 1 runs in
 this process.  Each worker finds DATCOM by :func:`~datcomkit.runner.find_executable`'s rules (the
 path given, else ``$DATCOMKIT_DATCOM``, else ``datcom`` on its PATH) and checks that it is the program
 the sweep's cache is keyed with (the same SHA-256, taken where the sweep starts: here, or on one
 worker of an executor given), else the sweep stops with a :class:`~datcomkit.errors.RunError` naming
 the worker's host.
 
-Cache: with ``cache`` (a folder), each finished point is a file ``<sha256>.json`` named by the SHA-256
+Cache: with ``cache`` (a folder), each finished point is a file ``<sha256>.point`` named by the SHA-256
 of the executable's digest and the point's card text, written whole (a temporary file renamed over it)
-as soon as its task returns: an interrupted sweep keeps its finished points, and a rerun runs only the
-points whose card (or executable) changed.  A point that timed out is run again when the new timeout
-is longer than its own; one killed from outside (SIGINT, SIGTERM, SIGHUP) is not kept.  An entry holds
-the card, DATCOM's status, message and printed output, which a rerun reads again (and classifies as a
-fresh run would): a better reader needs no new runs.  The cache is the only file written here.
+as soon as the point is read: by whoever reads it when that is on this machine (this process, or the
+sweep's own pool's workers), else (an executor's workers, which may run elsewhere: they send the outputs
+back) by this process as their job returns. An interrupted sweep keeps its finished points, and a rerun
+runs only the points whose card (or executable) changed. A point that timed out is run again when the
+new timeout is longer than its own; one killed from outside (SIGINT, SIGTERM, SIGHUP) is not kept. An
+entry holds the card, DATCOM's status, message and printed output, which a rerun reads again (and
+classifies as a fresh run would): a better reader needs no new runs. Its first line is a JSON object
+(the card, the status and the rest, and the length in bytes of the output, null when DATCOM printed
+none); the output follows as DATCOM printed it, byte for byte (JSON-escaping it took as long as writing
+the file). The cache is the only file written here.
 """
 
 from __future__ import annotations
@@ -47,7 +52,7 @@ import numpy as np
 from .atomic import write_whole
 from .errors import RunError
 from .output.memo import PageMemo
-from .runner import DEFAULT_TIMEOUT, Executable, RunResult, classify, execute, find_executable
+from .runner import DEFAULT_TIMEOUT, Executable, RunResult, classified, find_executable, run_unread
 from .sweep_data import ALPHA_REF, STATUSES, Cells, assemble
 from .sweep_spec import Vary, card_at, from_api, note, parse, resolve
 
@@ -58,13 +63,15 @@ if TYPE_CHECKING:
     from .output import DatcomOutput
     from .units import LengthUnit
 
-# Points per task: a process pool costs ~0.3 ms per task and Dask ~1-2 ms, against ~10 ms of work per point
-# (DATCOM's run and reading its output); the last task ends within one task's time of the others, and the
-# cache and the progress follow each task.  Freya's 100 points at --jobs 2, in turns (2026-12-22): 4 points a
-# task 8.4-9.1 ms a point, 8 points 8.0-8.4 ms (12 and 16: 9.1).
-CHUNK = 8
+# Points per job, in a pool and in this process alike: a process pool costs ~0.3 ms per job and Dask ~1-2 ms,
+# against ~10 ms of work per point (DATCOM's run and reading its output); a job runs its points first and reads
+# them after (run_job), and the more readings in a row the faster each; the progress follows each job.  Freya's
+# 100 points, in turns (2026-12-22): at --jobs 1 datcomkit's own CPU per point 4.3 ms in jobs of 8, 4.1 in 16,
+# 4.0 in 32 (9 turns); at --jobs 2, 6.2 ms a point in 16 against 6.6-6.8 in 4 to 12 (7 turns, a noisy stretch).
+CHUNK = 16
 NOT_KEPT = {-signal.SIGINT, -signal.SIGTERM, -signal.SIGHUP}  # a run stopped from outside is run again
 CACHE_FORMAT = "datcomkit sweep point"
+CACHE_VERSION = 2  # 1: the output inside the JSON (a .json file), read no more: its points run again
 
 
 @dataclass(frozen=True)
@@ -89,6 +96,7 @@ class Job:
     timeout: float
     keep_output: bool  # return the printed output (for the parent's cache)
     origin: tuple[str, int]  # the host and process the sweep runs in: a worker elsewhere names its host
+    cache: str | None  # the cache folder the worker writes its points' entries to (None: none, or the parent does)
 
 
 @dataclass(frozen=True)
@@ -184,22 +192,28 @@ def run_sweep(card: Card | str | os.PathLike, vary: Mapping[str, str | Sequence[
     try:
         found = probe(datcom, style, origin) if pool is None or own else pool.submit(probe, datcom, style,
                                                                                     origin).result()
-        job = Job((), datcom, style, found[1].digest, timeout, cache is not None, origin)
+        # The cache is written where the points are read when that is this machine (here, or our own pool's
+        # workers: no output sent back, no parent's time spent); an executor's workers may be elsewhere
+        local = None if cache is None or (pool is not None and not own) else os.fspath(cache)
+        job = Job((), datcom, style, found[1].digest, timeout, cache is not None and local is None, origin, local)
         futures: list[Future] = []  # the pool starts on the first points while the later ones' cards are written
         submit = None if pool is None else lambda chunk: futures.append(pool.submit(run_job, replace(job, tasks=chunk)))
+        ends = job_ends(len(points), jobs if own else 1 if pool is None else None)
         try:
-            tasks, references, cached = _tasks(card, varies, points, found[1].digest, cache, timeout, submit)
+            tasks, references, cached = _tasks(card, varies, points, found[1].digest, cache, timeout, ends, submit)
         except BaseException:
             _cancel(futures)
             raise
         if progress is not None:
             progress(0, len(tasks), cached)
-        results = _gather(pool, futures, tasks, job, cache, None if progress is None else
+        results = _gather(pool, futures, tasks, ends, job, cache, None if progress is None else
                           lambda done: progress(done, len(tasks), cached))
+        if own:
+            pool.shutdown(wait=False)  # the workers stop while the dataset is made (joined below: none outlives this)
+        dataset = assemble(card, varies, results, references, alpha_ref=alpha_ref, digest=found[1].digest)
     finally:
         if own:
             pool.shutdown(wait=True, cancel_futures=True)
-    dataset = assemble(card, varies, results, references, alpha_ref=alpha_ref, digest=found[1].digest)
     statuses = {status: sum(r.result.status == status for r in results) for status in STATUSES}
     notes = tuple(n for n in (note(v) for v in varies) if n)
     return SweepResult(dataset, statuses, len(points) - cached, cached, time.perf_counter() - started, notes, varies)
@@ -248,16 +262,29 @@ def _signature(path: Path) -> tuple:
     return (stat.st_ino, stat.st_size, stat.st_mtime_ns)
 
 
+def job_ends(points: int, workers: int | None) -> list[int]:
+    """Where each job of a sweep of ``points`` points ends (the index after its last point): jobs of about
+    :data:`CHUNK` points, as equal as can be and as many as a multiple of ``workers`` (a pool of that many, or
+    this process: 1), so that no worker waits while another runs a last short job; ``workers`` None (an
+    executor of unknown size): :data:`CHUNK` points each, the last one shorter."""
+    if workers is None:
+        return [*range(CHUNK, points, CHUNK), points]
+    count = min(points, workers * max(1, round(points / (workers * CHUNK))))
+    return [points * (i + 1) // count for i in range(count)]
+
+
 def _tasks(card: Card, varies: Sequence[Vary], points: list[tuple], digest: str, cache: str | os.PathLike | None,
-           timeout: float, submit: Callable[[tuple[Task, ...]], None] | None = None,
+           timeout: float, ends: list[int], submit: Callable[[tuple[Task, ...]], None] | None = None,
            ) -> tuple[list[Task], list[References], int]:
     """Each point's task (its card text, its cached result when the cache has one), its card's references and
-    how many points are cached; ``submit`` is given the tasks :data:`CHUNK` by CHUNK as they are made."""
+    how many points are cached; ``submit`` is given each job's tasks (the jobs ending at ``ends``) as soon as they
+    are made."""
     from .card.writer import SharedGroups, write_card
 
     folder = None if cache is None else Path(cache)
     tasks, references, cached = [], [], 0
     lines = SharedGroups(card)  # the groups no spec sets are the card's own in every point
+    starts = dict(zip(ends, [0, *ends]))  # a job's end -> its start
     for index, values in enumerate(points):
         point = card_at(card, varies, values)
         text = write_card(point, lines=lines)
@@ -265,8 +292,8 @@ def _tasks(card: Card, varies: Sequence[Vary], points: list[tuple], digest: str,
         cached += entry is not None
         tasks.append(Task(index, text, entry))
         references.append(_references(point))
-        if submit is not None and (len(tasks) % CHUNK == 0 or len(tasks) == len(points)):
-            submit(tuple(tasks[(len(tasks) - 1) // CHUNK * CHUNK:]))
+        if submit is not None and len(tasks) in starts:
+            submit(tuple(tasks[starts[len(tasks)]:]))
     return tasks, references, cached
 
 
@@ -286,17 +313,17 @@ def _references(card: Card) -> References:
     return tuple(out)
 
 
-def _gather(pool: Executor | None, futures: list[Future], tasks: list[Task], job: Job, cache,
+def _gather(pool: Executor | None, futures: list[Future], tasks: list[Task], ends: list[int], job: Job, cache,
             progress) -> list[PointResult]:
     """Every task's result, in point order: those of the ``futures`` the tasks were submitted as to ``pool``, else
-    (no pool) each task run here; each fresh one cached as it arrives."""
+    (no pool) each job (ending at ``ends``) run here; each fresh one cached as it arrives."""
     results: list[PointResult] = []
     done = 0
 
     def take(batch: list[PointResult]) -> None:
         nonlocal done
         for point in batch:
-            if cache is not None and point.fresh:
+            if cache is not None and job.cache is None and point.fresh:  # an executor's: sent back
                 _store(Path(cache), tasks[point.index].card_text, job, point.result)
             results.append(replace(point, result=replace(point.result, output_text=None)))
         done += len(batch)
@@ -305,8 +332,8 @@ def _gather(pool: Executor | None, futures: list[Future], tasks: list[Task], job
 
     if pool is None:
         memo = PageMemo()  # this sweep's own: dropped with it
-        for task in tasks:  # one at a time: each point cached as soon as it is done
-            take(run_job(replace(job, tasks=(task,)), memo))
+        for start, end in zip([0, *ends], ends):  # a job at a time, as a worker's: each cached as it is done
+            take(run_job(replace(job, tasks=tuple(tasks[start:end])), memo))
     else:
         try:
             for future in as_completed(futures):
@@ -345,19 +372,20 @@ def run_job(job: Job, memo: PageMemo | None = None) -> list[PointResult]:
             raise RunError(f"on worker host {host}: the DATCOM executable {executable.path} is not the one the sweep "
                            f"is keyed with (SHA-256 {executable.digest[:12]}... against {job.digest[:12]}...): give "
                            "every worker the same build")
-    return [_point(task, executable, job, memo) for task in job.tasks]
+    # Every run of the job first, then every reading: a reading right after a run of DATCOM took 1.2-1.5x as long
+    # as in a row of readings, and DATCOM's runs ran slower between readings too (each leaves the CPU's caches cold
+    # for the other: Freya's points, 8 at a time against 1, 11.5 against 12.6 ms a point, 8 turns).
+    runs = [run_unread(task.card_text, executable, timeout=job.timeout) if task.cached is None else task.cached
+            for task in job.tasks]
+    return [_point(task, result, job, memo) for task, result in zip(job.tasks, runs)]
 
 
-def _point(task: Task, executable: Executable | None, job: Job, memo: PageMemo) -> PointResult:
-    source = f"<DATCOM output of sweep point {task.index}>"
-    if task.cached is None:
-        execution = execute(task.card_text, executable, timeout=job.timeout, source=source, memo=memo)
-        result, output = execution.result, execution.output
-    else:
-        result, output = task.cached, None
-        if result.output_text is not None and result.status in ("ok", "rejected", "unfinished"):
-            status, message, output = classify(result.output_text, source, memo)  # as a fresh run would
-            result = replace(result, status=status, message=message)
+def _point(task: Task, result: RunResult, job: Job, memo: PageMemo) -> PointResult:
+    """A point's result (its run's, or the cache's), its output read and flattened; a fresh one cached when the
+    job writes the cache."""
+    result, output = classified(result, f"<DATCOM output of sweep point {task.index}>", memo)
+    if job.cache is not None and task.cached is None:
+        _store(Path(job.cache), task.card_text, job, result)
     keep = job.keep_output and task.cached is None
     return PointResult(task.index, result if keep else replace(result, output_text=None),
                        None if output is None else Cells.of(output, memo), _printed(output), task.cached is None)
@@ -376,20 +404,26 @@ def _printed(output: DatcomOutput | None) -> dict[tuple[int, str], tuple[float, 
 # ---- the cache ------------------------------------------------------------------------------------------------
 
 def cache_key(card_text: str, digest: str) -> str:
-    """The name of a point's cache file: the SHA-256 of the executable's digest and the card text."""
+    """The name of a point's cache file (without its suffix): the SHA-256 of the executable's digest and the card
+    text."""
     return hashlib.sha256(f"{digest}\n{card_text}".encode("utf-8")).hexdigest()
 
 
 def _load(folder: Path, text: str, digest: str, timeout: float) -> RunResult | None:
-    """The cached result of the card ``text``, or None: no entry, one that does not read, or a timeout
-    shorter than ``timeout``."""
+    """The cached result of the card ``text``, or None: no entry, one that does not read (cut short, another
+    format), or a timeout shorter than ``timeout``."""
     try:
-        entry = json.loads((folder / f"{cache_key(text, digest)}.json").read_text(encoding="utf-8"))
-        if (entry.get("format") != CACHE_FORMAT or entry["card"] != text or entry["datcom_sha256"] != digest
-                or entry["status"] not in STATUSES):
+        data = (folder / f"{cache_key(text, digest)}.point").read_bytes()
+        end = data.index(b"\n")
+        entry = json.loads(data[:end])
+        if (entry.get("format") != CACHE_FORMAT or entry.get("version") != CACHE_VERSION or entry["card"] != text
+                or entry["datcom_sha256"] != digest or entry["status"] not in STATUSES):
             return None
-        result = RunResult(entry["status"], entry["output"], entry["message"], entry["returncode"],
-                           float(entry["seconds"]), entry["style"])
+        length, output = entry["output_bytes"], data[end + 1:]
+        if (len(output) != length) if length is not None else output:
+            return None
+        result = RunResult(entry["status"], None if length is None else output.decode("latin-1"), entry["message"],
+                           entry["returncode"], float(entry["seconds"]), entry["style"])
     except (OSError, ValueError, KeyError, TypeError):
         return None
     if result.status == "timed_out" and float(entry.get("timeout", 0.0)) < timeout:
@@ -401,9 +435,11 @@ def _store(folder: Path, text: str, job: Job, result: RunResult) -> None:
     """Write a point's entry whole (a temporary file renamed over it); a run stopped from outside is not kept."""
     if result.returncode in NOT_KEPT:
         return
-    entry = {"format": CACHE_FORMAT, "version": 1, "datcom_sha256": job.digest, "timeout": job.timeout,
+    output = b"" if result.output_text is None else result.output_text.encode("latin-1")
+    entry = {"format": CACHE_FORMAT, "version": CACHE_VERSION, "datcom_sha256": job.digest, "timeout": job.timeout,
              "status": result.status, "message": result.message, "returncode": result.returncode,
-             "seconds": result.seconds, "style": result.style, "card": text, "output": result.output_text}
+             "seconds": result.seconds, "style": result.style, "card": text,
+             "output_bytes": None if result.output_text is None else len(output)}
     folder.mkdir(parents=True, exist_ok=True)
-    data = json.dumps(entry).encode("utf-8")
-    write_whole(folder / f"{cache_key(text, job.digest)}.json", lambda file: file.write(data))
+    data = json.dumps(entry).encode("utf-8") + b"\n" + output  # json.dumps escapes every newline: one line
+    write_whole(folder / f"{cache_key(text, job.digest)}.point", lambda file: file.write(data))

@@ -25,7 +25,7 @@ from datcomkit.errors import DatcomError, RunError
 from datcomkit.sweep_data import STATUSES, to_csv, to_netcdf
 from datcomkit.sweep_run import cache_key, run_sweep
 from datcomkit.sweep_spec import DIGITS, card_at, from_api, note, parse, resolve
-from tests.conftest import SAMPLES
+from tests.conftest import CORPUS, SAMPLES
 
 xr = pytest.importorskip("xarray")
 
@@ -273,6 +273,82 @@ def test_the_dataset_is_that_of_from_records_over_every_record(datcom_executable
     assert mine.attrs["title"] == full.attrs["title"] and "alpha axis" in mine.attrs["sweep_notes"]
 
 
+def _assembled(freya, first, second) -> tuple:
+    """(the dataset assemble makes of two points of these Cells, the one from_records makes of their every record,
+    the swept dimension's name): the two points at SYNTHS.XCG 0.16 and 0.18 of Freya."""
+    from datcomkit.output.dataset import from_records
+    from datcomkit.output.tidy import Record
+    from datcomkit.runner import RunResult
+    from datcomkit.sweep_data import assemble
+    from datcomkit.sweep_run import PointResult, _references
+
+    varies = resolve([from_api("SYNTHS.XCG", "0.16,0.18")], freya)
+    ok = RunResult("ok", None, "", 0, 0.01, "argument")
+    results = [PointResult(0, ok, first, {}, True), PointResult(1, ok, second, {}, True)]
+    points = [card_at(freya, varies, values) for values in itertools.product(*(v.values for v in varies))]
+    mine = assemble(freya, varies, results, [_references(c) for c in points])
+
+    def records(these) -> list[Record]:
+        out = []
+        for i, k in enumerate(these.kind.tolist()):
+            kind, (mach, altitude, alpha, delta, asym, value) = these.kinds[k], these.numbers[i].tolist()
+            out.append(Record(kind.case, kind.caseid, kind.configuration, mach, altitude, kind.altitude_unit, alpha,
+                              delta, asym, kind.variable, kind.datcom_name, kind.kind, kind.unit, value,
+                              int(these.flag[i])))
+        return out
+
+    swept = varies[0].name
+    full = from_records([((0.16,), records(first)), ((0.18,), records(second))], leading=[(swept, [0.16, 0.18])],
+                        source="sweep of freya.dcm")
+    return mine, full, swept
+
+
+def _assert_same(mine, full) -> None:
+    """``mine`` holds ``full``: its variables, coordinates and attributes (without the sweep's own)."""
+    shared = mine[list(full.data_vars)].copy()
+    shared.attrs = dict(full.attrs)
+    for name in full.coords:
+        shared[name].attrs = dict(full[name].attrs)
+    xr.testing.assert_identical(shared, full)
+
+
+def test_a_place_printed_twice_keeps_the_first_printed_as_from_records(freya):
+    """A point whose cells hold each place twice (the second with other values and flags) fills the dataset
+    with the first, as from_records over every record does (real DATCOM stops on a schedule with an angle
+    given twice, so the cells are doubled here by hand)."""
+    from datcomkit.output import read_out
+    from datcomkit.sweep_data import Cells
+
+    cells = Cells.of(read_out(FREYA_OUT))
+    later = cells.numbers.copy()
+    later[:, 5] += 1.0
+    doubled = Cells(cells.kinds, np.concatenate([cells.kind, cells.kind]), np.concatenate([cells.numbers, later]),
+                    np.concatenate([cells.flag, np.full_like(cells.flag, 1)]))
+    mine, full, swept = _assembled(freya, doubled, cells)
+    _assert_same(mine, full)
+    first, second = mine["CL"].isel({swept: 0}), mine["CL"].isel({swept: 1})
+    assert np.nanmax(np.abs(first - second).values) == 0.0  # the doubled point's first printed, not its +1
+
+
+def test_cases_of_different_dim_have_their_altitudes_in_metres_as_from_records(freya):
+    """A card whose cases print altitudes in different units (DIM M, DIM FT): the dataset's altitude axis is in
+    metres and every cell placed on it, as from_records places them (Freya's aileron case made DIM FT by hand)."""
+    from datcomkit.output import read_out
+    from datcomkit.sweep_data import Cells
+
+    cells = Cells.of(read_out(FREYA_OUT))
+    feet = [kind.case == 2 for kind in cells.kinds]
+    assert any(feet) and not all(feet)
+    numbers = cells.numbers.copy()
+    in_feet = np.asarray(feet)[cells.kind]
+    numbers[in_feet, 1] /= 0.3048
+    mixed = Cells(tuple(k._replace(altitude_unit="FT") if f else k for k, f in zip(cells.kinds, feet)),
+                  cells.kind, numbers, cells.flag)
+    mine, full, _ = _assembled(freya, mixed, mixed)
+    _assert_same(mine, full)
+    assert mine["altitude"].attrs["units"] == "m" and mine.sizes["altitude"] == 1
+
+
 # ---- statuses ---------------------------------------------------------------------------------------------------
 
 def failing(folder: Path) -> Path:
@@ -314,6 +390,35 @@ def test_every_point_s_status_and_message_is_in_the_dataset_and_its_files(tmp_pa
     assert {r["status"] for r in rows if r["SYNTHS_XCG"] == "0.16"} == {"ok"}
 
 
+def parts_equal(a, b) -> bool:
+    if a is None or b is None:
+        return a is b
+    return (a.kinds == b.kinds and a.block.dtype == b.block.dtype
+            and np.array_equal(a.block, b.block) and np.array_equal(a.numbers, b.numbers, equal_nan=True)
+            and a.flag.dtype == b.flag.dtype and np.array_equal(a.flag, b.flag))
+
+
+def test_a_tables_cells_taken_at_once_are_those_of_its_blocks():
+    """The sweep flattens a table over alpha or delta all columns at once (sweep_data._Part.of_printed): the
+    same cells as the tidy blocks every export uses, over every included table of the samples and the corpus."""
+    from datcomkit.output import Table, read_out
+    from datcomkit.output.tidy import included, printed_blocks
+    from datcomkit.sweep_data import _Part
+
+    files = sorted(SAMPLES.glob("*.out")) + (sorted(CORPUS.rglob("*.out")) if CORPUS.is_dir() else [])
+    tables = 0
+    for path in files:
+        try:
+            output = read_out(path)
+        except DatcomError:
+            continue  # the corpus's damaged files: read by their own tests
+        for case, page, printed in included(output):
+            tables += isinstance(printed, Table)
+            assert parts_equal(_Part.of_printed(case, page, printed), _Part.of(printed_blocks(case, page, printed))), \
+                (path, printed.kind, printed.line)
+    assert tables > (1000 if CORPUS.is_dir() else 25)  # the samples alone: 29
+
+
 # ---- the cache ----------------------------------------------------------------------------------------------------
 
 def test_a_rerun_runs_nothing_and_gives_the_same_dataset(tmp_path, freya):
@@ -321,11 +426,38 @@ def test_a_rerun_runs_nothing_and_gives_the_same_dataset(tmp_path, freya):
     cache = tmp_path / "cache"
     vary = {"SYNTHS.XCG": "0.16,0.17,0.18", "WGPLNF.TWISTA": "-2,-1"}
     first = run_sweep(freya, vary, datcom=exe, cache=cache)
-    assert runs(log) == 6 and (first.ran, first.cached) == (6, 0) and len(list(cache.glob("*.json"))) == 6
+    assert runs(log) == 6 and (first.ran, first.cached) == (6, 0) and len(list(cache.glob("*.point"))) == 6
     again = run_sweep(freya, vary, datcom=exe, cache=cache, jobs=2)
     assert runs(log) == 6 and (again.ran, again.cached) == (0, 6)
     xr.testing.assert_identical(first.dataset, again.dataset)
     assert not list(cache.glob(".*"))  # no temporary file left
+
+
+def test_the_cache_is_written_alike_by_this_process_its_pool_and_an_executors_workers(tmp_path, freya):
+    """Here and in the sweep's own pool the worker writes each entry as it reads the point; an executor's workers
+    send the outputs back and the sweep writes them: the same entries either way."""
+    import json
+    from concurrent.futures import ProcessPoolExecutor
+
+    exe, log = counting(tmp_path)
+    vary = {"SYNTHS.XCG": "0.16,0.17,0.18", "WGPLNF.TWISTA": "-2,-1"}
+
+    def entries(folder: Path) -> dict[str, tuple[dict, bytes]]:
+        out = {}
+        for path in folder.glob("*.point"):
+            head, output = path.read_bytes().split(b"\n", 1)
+            header = json.loads(head)
+            del header["seconds"]  # each run's own
+            out[path.name] = (header, output)
+        return out
+
+    run_sweep(freya, vary, datcom=exe, cache=tmp_path / "here")
+    run_sweep(freya, vary, datcom=exe, cache=tmp_path / "pool", jobs=2)
+    with ProcessPoolExecutor(2) as pool:
+        run_sweep(freya, vary, datcom=exe, cache=tmp_path / "executor", executor=pool)
+    here = entries(tmp_path / "here")
+    assert len(here) == 6 and runs(log) == 18
+    assert entries(tmp_path / "pool") == here and entries(tmp_path / "executor") == here
 
 
 def test_a_changed_card_or_executable_reruns_only_what_changed(tmp_path, freya):
@@ -342,18 +474,35 @@ def test_a_changed_card_or_executable_reruns_only_what_changed(tmp_path, freya):
 
 
 def test_an_interrupted_sweep_keeps_its_finished_points(tmp_path, freya):
+    from datcomkit.sweep_run import CHUNK, job_ends
+
     exe, log = counting(tmp_path)
     cache = tmp_path / "cache"
+    spec = {"SYNTHS.XCG": f"0.15:0.2:{2 * CHUNK + 5}"}
+    first, _ = job_ends(2 * CHUNK + 5, 1)  # two jobs in this process
 
     def interrupt(done: int, total: int, cached: int) -> None:
-        if done == 3:
+        if done:  # the first job's points are done and cached
             raise KeyboardInterrupt
 
     with pytest.raises(KeyboardInterrupt):
-        run_sweep(freya, {"SYNTHS.XCG": "0.15:0.2:6"}, datcom=exe, cache=cache, progress=interrupt)
-    assert runs(log) == 3 and len(list(cache.glob("*.json"))) == 3
-    resumed = run_sweep(freya, {"SYNTHS.XCG": "0.15:0.2:6"}, datcom=exe, cache=cache)
-    assert (resumed.ran, resumed.cached) == (3, 3) and runs(log) == 6
+        run_sweep(freya, spec, datcom=exe, cache=cache, progress=interrupt)
+    assert runs(log) == first and len(list(cache.glob("*.point"))) == first
+    resumed = run_sweep(freya, spec, datcom=exe, cache=cache)
+    assert (resumed.ran, resumed.cached) == (2 * CHUNK + 5 - first, first) and runs(log) == 2 * CHUNK + 5
+
+
+def test_a_sweep_is_cut_into_jobs_no_worker_waits_on():
+    """Jobs of about CHUNK points, as many as a multiple of the pool's workers, none two points apart in size."""
+    from datcomkit.sweep_run import CHUNK, job_ends
+
+    for points, workers in itertools.product((1, 2, 3, 7, 16, 33, 100, 110, 1000), (1, 2, 3, 8)):
+        ends = job_ends(points, workers)
+        sizes = np.diff([0, *ends])
+        assert ends[-1] == points and sizes.min() >= 1 and sizes.max() - sizes.min() <= 1, (points, workers)
+        assert len(ends) % workers == 0 or len(ends) == points  # fewer points than workers: one each
+        assert points < workers * CHUNK or abs(sizes.mean() - CHUNK) <= CHUNK / 2 + 1, (points, workers, sizes)
+    assert np.diff([0, *job_ends(100, None)]).tolist() == [CHUNK] * 6 + [100 - 6 * CHUNK]  # an executor's
 
 
 def test_a_timeout_is_run_again_with_a_longer_timeout_and_a_broken_entry_is_no_entry(tmp_path, freya):
@@ -363,9 +512,27 @@ def test_a_timeout_is_run_again_with_a_longer_timeout_and_a_broken_entry_is_no_e
     assert run_sweep(freya, vary, datcom=exe, cache=cache, timeout=0.3).statuses["timed_out"] == 1
     assert run_sweep(freya, vary, datcom=exe, cache=cache, timeout=0.3).ran == 0
     assert run_sweep(freya, vary, datcom=exe, cache=cache, timeout=0.6).ran == 1  # longer: the hang again
-    entry = next(cache.glob("*.json"))
+    entry = next(cache.glob("*.point"))
     entry.write_text(entry.read_text()[:100])  # cut, as a full disk might leave a file written elsewhere
     assert run_sweep(freya, vary, datcom=exe, cache=cache, timeout=0.6).ran == 1
+
+
+def test_an_entry_is_a_json_line_then_the_output_byte_for_byte_and_a_cut_one_runs_again(tmp_path, freya):
+    import json
+
+    exe, log = counting(tmp_path)
+    cache = tmp_path / "cache"
+    run_sweep(freya, {"SYNTHS.XCG": "0.16"}, datcom=exe, cache=cache)
+    entry = next(cache.glob("*.point"))
+    head, output = entry.read_bytes().split(b"\n", 1)
+    header = json.loads(head)
+    assert output == FREYA_OUT.read_bytes() and header["output_bytes"] == len(output)
+    assert (header["format"], header["version"], header["status"]) == ("datcomkit sweep point", 2, "ok")
+    assert header["card"] == datcomkit.write_card(card_at(freya, resolve([parse("SYNTHS.XCG=0.16")], freya), (0.16,)))
+    entry.write_bytes(entry.read_bytes()[:-1])  # the output cut short by one byte: no entry
+    assert run_sweep(freya, {"SYNTHS.XCG": "0.16"}, datcom=exe, cache=cache).ran == 1 and runs(log) == 2
+    entry.write_bytes(entry.read_bytes().replace(b'"version": 2', b'"version": 1'))  # another format: no entry
+    assert run_sweep(freya, {"SYNTHS.XCG": "0.16"}, datcom=exe, cache=cache).ran == 1 and runs(log) == 3
 
 
 def test_the_cache_key_is_the_card_text_and_the_executable_digest():

@@ -93,7 +93,7 @@ def from_records(groups: Iterable[tuple[tuple, Iterable[Record]]], *, leading: S
     configs = _unique((r.case, r.configuration) for _, r in cells)
     caseids = {(r.case, r.configuration): r.caseid for _, r in cells}
     altitude_units = {r.altitude_unit for _, r in cells}
-    altitude_factor = _altitude_factors(altitude_units)
+    altitude_factor = altitude_factors(altitude_units)
     coordinates = {
         "mach": _sorted_unique(r.mach for _, r in cells),
         "altitude": _sorted_unique(r.altitude * altitude_factor[r.altitude_unit] for _, r in cells),
@@ -190,7 +190,7 @@ def _positions(values: list[float]) -> _Positions:
     return out
 
 
-def _altitude_factors(units: set[str]) -> dict[str, float]:
+def altitude_factors(units: set[str]) -> dict[str, float]:
     """Per printed altitude unit the factor to the dataset's: 1 when the cases agree, else to metres."""
     if len(units) <= 1:
         return {unit: 1.0 for unit in units}

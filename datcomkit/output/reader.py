@@ -50,6 +50,7 @@ FIELD_EDGES = {
     "dynamic": [9, 22, 35, 49, 62, 75, 88, 101, 114, 127],
     "symmetric": [11, 21, 32, 42, 55, 80, 92, 104],
     "downwash": [41, 52, 63, 76],
+    "roll": [50, 66, 88],
     "section": [16, 35, 53, 71, 92, 110, 124],
 }
 # The tables DATCOM prints over alpha x DELTA, by the words of their title line.

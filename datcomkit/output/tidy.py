@@ -128,12 +128,6 @@ class Block:
     value: np.ndarray
     flag: np.ndarray  # int8, the codes of FLAGS
 
-    def first(self) -> Record:
-        """The block's first cell (a block has at least one)."""
-        return Record(self.case, self.caseid, self.configuration, self.mach, self.altitude, self.altitude_unit,
-                      float(self.alpha[0]), float(self.delta[0]), float(self.delta_asym[0]), self.variable,
-                      self.datcom_name, self.kind, self.unit, float(self.value[0]), int(self.flag[0]))
-
     def records(self) -> Iterator[Record]:
         """The block's cells one by one."""
         for alpha, delta, asym, value, flag in zip(self.alpha.tolist(), self.delta.tolist(),
@@ -236,23 +230,54 @@ def _flags(missing) -> np.ndarray:
 
 
 def _table_blocks(case: OutputCase, page: Page, table: Table, broadcast: bool) -> Iterator[Block]:
-    index = np.asarray(table.index.values, dtype=float)
     if table.kind == "roll":  # (CL)ROLL per aileron pair: the index is DELTAL, a column DELTAR
+        index = np.asarray(table.index.values, dtype=float)
         asym = index - np.asarray(table.columns["DELTAR"].values, dtype=float)
         column = table.columns["(CL)ROLL"]
         yield _block(case, page, _kept(asym), delta_asym=asym, variable=ROLL_NAME, datcom_name="(CL)ROLL",
                      kind=table.kind, unit=column.unit, value=np.asarray(column.values, dtype=float),
                      flag=_flags(column.missing))
         return
-    axis = "alpha" if table.kind in ALPHA_KINDS else "delta"
-    keep = _kept(index)
-    for name, column in table.columns.items():
-        value, flag = np.asarray(column.values, dtype=float), _flags(column.missing)
+    cells = table_cells(table, broadcast)
+    for name, unit, value, flag in zip(cells.names, cells.units, cells.value, cells.flag):
+        yield _block(case, page, None, **{cells.axis: cells.index}, variable=variable_name(name), datcom_name=name,
+                     kind=table.kind, unit=unit, value=value, flag=flag)
+
+
+@dataclass(frozen=True)
+class TableCells:
+    """The cells of a table over α or δ (every included kind but the aileron table), its columns at once.
+
+    ``axis`` is ``alpha`` or ``delta`` and ``index`` its values (degrees) at the rows that have one (see
+    :func:`unplaced`); per column, in printed order, its DATCOM name and unit, and in ``value`` and ``flag``
+    (columns x those rows) its cells' values (NaN when missing) and flags.
+    """
+
+    axis: str
+    index: np.ndarray
+    names: tuple[str, ...]
+    units: tuple[str, ...]
+    value: np.ndarray
+    flag: np.ndarray  # int8, the codes of FLAGS
+
+
+def table_cells(table: Table, broadcast: bool = False) -> TableCells:
+    """The cells of ``table`` (``broadcast`` as :func:`records` takes it), all columns in one array."""
+    index = np.asarray(table.index.values, dtype=float)
+    columns = table.columns.values()
+    value = np.array([column.values for column in columns], dtype=float).reshape(len(columns), len(index))
+    flag = np.zeros(value.shape, dtype=np.int8)
+    for row, column in enumerate(columns):
+        if column.missing.count(None) != len(index):
+            flag[row] = _flags(column.missing)
         if column.first_row_only:
-            value[1:], flag[1:] = ((value[0], FLAGS["broadcast_first_row"]) if broadcast
-                                   else (math.nan, FLAGS["first_row_only"]))
-        yield _block(case, page, keep, **{axis: index}, variable=variable_name(name), datcom_name=name,
-                     kind=table.kind, unit=column.unit, value=value, flag=flag)
+            value[row, 1:], flag[row, 1:] = ((value[row, 0], FLAGS["broadcast_first_row"]) if broadcast
+                                             else (math.nan, FLAGS["first_row_only"]))
+    keep = _kept(index)
+    if keep is not None:
+        index, value, flag = index[keep], value[:, keep], flag[:, keep]
+    return TableCells("alpha" if table.kind in ALPHA_KINDS else "delta", index, tuple(table.columns),
+                      tuple(column.unit for column in columns), value, flag)
 
 
 def _matrix_block(case: OutputCase, page: Page, matrix: Matrix) -> Block:

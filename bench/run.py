@@ -30,6 +30,7 @@ import sys
 import sysconfig
 import tempfile
 import time
+from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
 REPO = Path(__file__).resolve().parents[1]
@@ -181,6 +182,21 @@ for line in sys.argv[1].splitlines():
     getattr(importlib.import_module(module), name).model_rebuild()
 """
 
+# A conversion's own work with its start-up paid: freya.out converted to every target in one process, again and
+# again; the fastest of the later runs printed (seconds).  The floor plus this is what a cold convert would take
+# if starting cost nothing beyond the packages' imports.
+WARM = """
+import sys, time
+from datcomkit.convert import convert_one
+seconds = []
+for _ in range(6):
+    start = time.perf_counter()
+    result = convert_one(sys.argv[1], ["python", "c", "jsbsim", "statespace"], sys.argv[2], {})
+    seconds.append(time.perf_counter() - start)
+    assert result.error is None, result.error
+print(min(seconds[1:]))
+"""
+
 
 def verdict(ratio: float, limit: float) -> str:
     return "ok" if ratio <= limit else "MISSED"
@@ -209,7 +225,11 @@ def cold_rows(repeat: int, scratch: Path) -> list[tuple[str, ...]]:
         "validators": ([str(python), "-c", WITH_VALIDATORS, validated], one_thread),
         "convert": (convert, environment),
     }, repeat, scratch)
+    warm = statistics.median(float(subprocess.run([str(python), "-c", WARM, str(FREYA), str(FREYA_AIRFRAME)],
+                                                  env=one_thread, cwd=scratch, check=True, capture_output=True,
+                                                  text=True).stdout) for _ in range(repeat))
     help_ratio, convert_ratio = t["help"] / t["click"], t["convert"] / t["floor"]
+    allowed = 0.3 * t["floor"] - warm  # what 1.3x the floor leaves for a start beyond the packages' imports
     installed = f"regular install, median of {repeat}"
     return [row("python -c 'import click'", f"{t['click']:.3f}", "s", note=installed),
             row("datcomkit --help", f"{t['help']:.3f}", "s"),
@@ -221,6 +241,10 @@ def cold_rows(repeat: int, scratch: Path) -> list[tuple[str, ...]]:
             row("  and the validators a conversion builds", f"{t['validators']:.3f}", "s",
                 note=f"{len(validated.splitlines())} models' validators built: {t['validators'] / t['floor']:.2f}x the "
                      "floor, pydantic's part of a conversion with none of its work"),
+            row("convert freya.out in a warm process", f"{warm:.3f}", "s",
+                note=f"the work alone, start-up paid: the floor and it are {(t['floor'] + warm) / t['floor']:.2f}x the "
+                     f"floor, so 1.3x leaves {allowed * 1e3:.0f} ms for the start (imports, classes, validators, "
+                     f"parsers, templates), which took {(t['convert'] - t['floor'] - warm) * 1e3:.0f} ms here"),
             row("cold convert freya.out, all targets", f"{t['convert']:.3f}", "s",
                 note="the output folder of the previous run replaced"),
             row("cold convert / the packages alone", f"{convert_ratio:.2f}", "x", "<= 1.3",
@@ -396,16 +420,19 @@ def sweep_rows(scratch: Path, repeat: int) -> list[tuple[str, ...]]:
     texts = [datcomkit.write_card(card_at(card, varies, values))
              for values in itertools.product(*(v.values for v in varies))]
     n = len(texts)
-    times: dict[str, list[float]] = {"bare": [], "1": [], "2": []}
+    times: dict[str, list[float]] = {"bare": [], "bare2": [], "1": [], "2": []}
     cpu: dict[str, list[tuple[float, float]]] = {"bare": [], "1": []}  # (this process's, its children's) s
     run_sweep(card, SWEEP, datcom=executable, jobs=2)  # untimed: imports xarray, fills the page cache
     gc.freeze()  # as `datcomkit sweep` freezes what its imports made before it runs the sweep
     try:
-        for turn in range(repeat):  # the three take turns: they see the same machine
-            for name in ("bare", "1", "2"):
+        for turn in range(repeat):  # the four take turns: they see the same machine
+            for name in times:
                 before, start = os.times(), time.perf_counter()
                 if name == "bare":
                     bare_loop(executable, texts, scratch)
+                elif name == "bare2":  # what two CPUs give DATCOM alone here: the ceiling of --jobs 2 / --jobs 1
+                    with ThreadPoolExecutor(2) as loops:
+                        list(loops.map(lambda half: bare_loop(executable, half, scratch), (texts[0::2], texts[1::2])))
                 else:
                     run_sweep(card, SWEEP, datcom=executable, jobs=int(name), cache=scratch / f"sweep-{turn}-{name}")
                 times[name].append(time.perf_counter() - start)
@@ -417,7 +444,7 @@ def sweep_rows(scratch: Path, repeat: int) -> list[tuple[str, ...]]:
     finally:
         gc.unfreeze()
     rate = {name: n / statistics.median(values) for name, values in times.items()}
-    one, two = rate["1"] / rate["bare"], rate["2"] / rate["1"]
+    one, two, machine = rate["1"] / rate["bare"], rate["2"] / rate["1"], rate["bare2"] / rate["bare"]
     own = (1 / rate["1"] - 1 / rate["bare"]) * 1e3
     # CPU time, steadier than wall time on a machine whose speed drifts: the sweep's own (its process's, less the
     # plain loop's own for starting and waiting for DATCOM) against DATCOM's (the children's of the plain loop)
@@ -425,11 +452,13 @@ def sweep_rows(scratch: Path, repeat: int) -> list[tuple[str, ...]]:
     datcom_cpu = statistics.median(c[1] for c in cpu["bare"]) / n * 1e3
     note = f"Freya XCG x twist, {n} points, median of {repeat}; DATCOM {where}"
     return [row("DATCOM alone, a plain loop", f"{rate['bare']:.0f}", "pts/s", note=note),
+            row("DATCOM alone, two loops at once", f"{rate['bare2']:.0f}", "pts/s",
+                note=f"{machine:.2f}x the plain loop: what two CPUs give DATCOM alone on this machine"),
             row("sweep --jobs 1", f"{rate['1']:.0f}", "pts/s", ">= 0.5x", f"{'ok' if one >= 0.5 else 'MISSED'}, "
                 f"{one:.2f}x the loop: datcomkit's own work {own:.1f} ms/point against DATCOM's "
                 f"{1e3 / rate['bare']:.1f} ms (CPU: {own_cpu:.1f} against {datcom_cpu:.1f} ms)"),
             row("sweep --jobs 2", f"{rate['2']:.0f}", "pts/s", ">= 1.7x", f"{'ok' if two >= 1.7 else 'MISSED'}, "
-                f"{two:.2f}x --jobs 1")]
+                f"{two:.2f}x --jobs 1, {two / machine:.2f} of DATCOM alone's {machine:.2f}x on two loops")]
 
 
 def main() -> int:

@@ -77,12 +77,14 @@ class Cells:
     """A point's tidy records (:func:`datcomkit.output.tidy.records`) column by column, cheap to pickle.
 
     ``kinds`` holds each distinct :class:`CellKind` of the point's cells, ``kind`` each cell's index into it,
-    and the arrays each cell's Mach, altitude, alpha, delta, delta_asym, value and flag.
+    ``places`` each cell's Mach, altitude, alpha, delta and delta_asym (NaN: no such axis), and ``value`` and
+    ``flag`` its value and flag.
     """
 
     kinds: tuple[CellKind, ...]
     kind: np.ndarray
-    numbers: np.ndarray  # (n, 6): mach, altitude, alpha, delta, delta_asym, value
+    places: np.ndarray  # (n, 5): mach, altitude, alpha, delta, delta_asym
+    value: np.ndarray
     flag: np.ndarray
 
     @classmethod
@@ -103,17 +105,26 @@ class Cells:
             numbers.append(part.numbers)
             flags.append(part.flag)
         if not kinds:
-            return cls((), np.zeros(0, dtype=np.int32), np.zeros((0, 6)), np.zeros(0, dtype=np.int8))
+            return cls((), np.zeros(0, dtype=np.int32), np.zeros((0, 5)), np.zeros(0), np.zeros(0, dtype=np.int8))
         if memo is not None:  # the points' equal kinds one object: a job's points pickle each kind once
             shared = memo.cache("sweep_kinds")
             kinds = [shared.setdefault(k, k) for k in kinds]
-        return cls(tuple(kinds), np.concatenate(kind), np.concatenate(numbers), np.concatenate(flags))
+        joined = np.concatenate(numbers)
+        return cls(tuple(kinds), np.concatenate(kind), np.ascontiguousarray(joined[:, :5]),
+                   np.ascontiguousarray(joined[:, 5]), np.concatenate(flags))
+
+    def sharing(self, other: Cells | None) -> Cells:
+        """These cells, with ``other``'s kinds, kind and places (the same objects) when the two are laid out alike
+        (:class:`_Layout`): a job's points, mostly alike, pickle their places once, not once a point."""
+        if other is None or not _alike(self, other):
+            return self
+        return Cells(other.kinds, other.kind, other.places, self.value, self.flag)
 
 
 @dataclass(frozen=True)
 class _Part:
     """The cells of one printed table or matrix: per block (a column) its kind, per cell its block's index among
-    them, its numbers (as :attr:`Cells.numbers`) and flag."""
+    them, its numbers ((n, 6): its :attr:`Cells.places`, then its value) and flag."""
 
     kinds: tuple[CellKind, ...]
     block: np.ndarray
@@ -211,7 +222,7 @@ def assemble(card: Card, varies: Sequence[Vary], results: Sequence[PointResult],
     return dataset
 
 
-_COLUMN = {"mach": 0, "alpha": 2, "delta": 3, "delta_asym": 4}  # of Cells.numbers; 1 altitude, 5 value
+_COLUMN = {"mach": 0, "alpha": 2, "delta": 3, "delta_asym": 4}  # of the places; 1 altitude
 
 
 @dataclass(frozen=True)
@@ -253,7 +264,7 @@ class _Cells:
                 continue
             # Looked up by signature, not compared with every layout (a sweep of the schedule is a layout a point):
             # the places' bits summed as integers, as _alike compares them
-            signature = (len(cells.kind), cells.kinds, cells.numbers[:, :5].view(np.int64).sum(axis=0).tobytes())
+            signature = (len(cells.kind), cells.kinds, cells.places.view(np.int64).sum(axis=0).tobytes())
             candidates = alike.setdefault(signature, [])
             same = next((points for first, points in candidates if _alike(first, cells)), None)
             if same is None:
@@ -265,10 +276,10 @@ class _Cells:
         kind, places, layouts, start = [], [], [], 0
         for first, points in found:
             kind.append(np.asarray(_indices(first.kinds, index, kinds), dtype=np.int64)[first.kind])
-            places.append(first.numbers[:, :5])
+            places.append(first.places)
             stop = start + len(first.kind)
             layouts.append(_Layout(start, stop, np.asarray(points, dtype=np.int64),
-                                   np.stack([by_index[p].numbers[:, 5] for p in points]),
+                                   np.stack([by_index[p].value for p in points]),
                                    np.stack([by_index[p].flag for p in points])))
             start = stop
         if not layouts:
@@ -370,8 +381,10 @@ class _Cells:
 def _alike(a: Cells, b: Cells) -> bool:
     """Whether two points' cells are laid out alike (:class:`_Layout`)."""
     # The places compared bit for bit (as integers): a NaN place (no such axis) is equal to itself
+    if a.places is b.places:  # shared by Cells.sharing
+        return a.kind is b.kind and a.kinds is b.kinds
     return (len(a.kind) == len(b.kind) and a.kinds == b.kinds and np.array_equal(a.kind, b.kind)
-            and np.array_equal(a.numbers[:, :5].view(np.int64), b.numbers[:, :5].view(np.int64)))
+            and np.array_equal(a.places.view(np.int64), b.places.view(np.int64)))
 
 
 def _indices(these: Sequence[CellKind], index: dict[CellKind, int], kinds: list[CellKind]) -> list[int]:

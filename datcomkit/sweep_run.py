@@ -377,18 +377,23 @@ def run_job(job: Job, memo: PageMemo | None = None) -> list[PointResult]:
     # for the other: Freya's points, 8 at a time against 1, 11.5 against 12.6 ms a point, 8 turns).
     runs = [run_unread(task.card_text, executable, timeout=job.timeout) if task.cached is None else task.cached
             for task in job.tasks]
-    return [_point(task, result, job, memo) for task, result in zip(job.tasks, runs)]
+    points, previous = [], None
+    for task, result in zip(job.tasks, runs):
+        points.append(_point(task, result, job, memo, previous))
+        previous = points[-1].cells or previous
+    return points
 
 
-def _point(task: Task, result: RunResult, job: Job, memo: PageMemo) -> PointResult:
-    """A point's result (its run's, or the cache's), its output read and flattened; a fresh one cached when the
-    job writes the cache."""
+def _point(task: Task, result: RunResult, job: Job, memo: PageMemo, previous: Cells | None) -> PointResult:
+    """A point's result (its run's, or the cache's), its output read and flattened (sharing the places of the
+    ``previous`` point's cells when alike); a fresh one cached when the job writes the cache."""
     result, output = classified(result, f"<DATCOM output of sweep point {task.index}>", memo)
     if job.cache is not None and task.cached is None:
         _store(Path(job.cache), task.card_text, job, result)
     keep = job.keep_output and task.cached is None
-    return PointResult(task.index, result if keep else replace(result, output_text=None),
-                       None if output is None else Cells.of(output, memo), _printed(output), task.cached is None)
+    cells = None if output is None else Cells.of(output, memo).sharing(previous)
+    return PointResult(task.index, result if keep else replace(result, output_text=None), cells, _printed(output),
+                       task.cached is None)
 
 
 def _printed(output: DatcomOutput | None) -> dict[tuple[int, str], tuple[float, float]]:

@@ -109,7 +109,7 @@ def test_a_sweeps_outputs_read_through_one_memo_are_read_as_alone(datcom_executa
         assert through.model_dump_json() == alone.model_dump_json()
         cells, cells_alone = Cells.of(through, memo), Cells.of(alone)  # the cells of tables handed back, kept
         assert repr(cells.kinds) == repr(cells_alone.kinds)  # repr: NaN fields compare unequal
-        for name in ("kind", "numbers", "flag"):
+        for name in ("kind", "places", "value", "flag"):
             got, want = getattr(cells, name), getattr(cells_alone, name)
             assert got.dtype == want.dtype and np.array_equal(got, want, equal_nan=True), name
     assert memo.hits >= 4 * (len(texts) - 1)  # the pages neither variable changes, at every point after the first

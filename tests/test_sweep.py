@@ -291,7 +291,7 @@ def _assembled(freya, first, second) -> tuple:
     def records(these) -> list[Record]:
         out = []
         for i, k in enumerate(these.kind.tolist()):
-            kind, (mach, altitude, alpha, delta, asym, value) = these.kinds[k], these.numbers[i].tolist()
+            kind, (mach, altitude, alpha, delta, asym), value = these.kinds[k], these.places[i].tolist(), these.value[i]
             out.append(Record(kind.case, kind.caseid, kind.configuration, mach, altitude, kind.altitude_unit, alpha,
                               delta, asym, kind.variable, kind.datcom_name, kind.kind, kind.unit, value,
                               int(these.flag[i])))
@@ -320,9 +320,8 @@ def test_a_place_printed_twice_keeps_the_first_printed_as_from_records(freya):
     from datcomkit.sweep_data import Cells
 
     cells = Cells.of(read_out(FREYA_OUT))
-    later = cells.numbers.copy()
-    later[:, 5] += 1.0
-    doubled = Cells(cells.kinds, np.concatenate([cells.kind, cells.kind]), np.concatenate([cells.numbers, later]),
+    doubled = Cells(cells.kinds, np.concatenate([cells.kind, cells.kind]), np.concatenate([cells.places, cells.places]),
+                    np.concatenate([cells.value, cells.value + 1.0]),
                     np.concatenate([cells.flag, np.full_like(cells.flag, 1)]))
     mine, full, swept = _assembled(freya, doubled, cells)
     _assert_same(mine, full)
@@ -339,11 +338,11 @@ def test_cases_of_different_dim_have_their_altitudes_in_metres_as_from_records(f
     cells = Cells.of(read_out(FREYA_OUT))
     feet = [kind.case == 2 for kind in cells.kinds]
     assert any(feet) and not all(feet)
-    numbers = cells.numbers.copy()
+    places = cells.places.copy()
     in_feet = np.asarray(feet)[cells.kind]
-    numbers[in_feet, 1] /= 0.3048
+    places[in_feet, 1] /= 0.3048
     mixed = Cells(tuple(k._replace(altitude_unit="FT") if f else k for k, f in zip(cells.kinds, feet)),
-                  cells.kind, numbers, cells.flag)
+                  cells.kind, places, cells.value, cells.flag)
     mine, full, _ = _assembled(freya, mixed, mixed)
     _assert_same(mine, full)
     assert mine["altitude"].attrs["units"] == "m" and mine.sizes["altitude"] == 1
@@ -396,6 +395,30 @@ def parts_equal(a, b) -> bool:
     return (a.kinds == b.kinds and a.block.dtype == b.block.dtype
             and np.array_equal(a.block, b.block) and np.array_equal(a.numbers, b.numbers, equal_nan=True)
             and a.flag.dtype == b.flag.dtype and np.array_equal(a.flag, b.flag))
+
+
+def test_points_laid_out_alike_share_their_places_and_pickle_them_once():
+    """Cells.sharing: a point laid out as the one before it takes that point's kinds, kind and places (the same
+    objects, so a job's results pickle them once) and keeps its own values and flags; a point laid out otherwise
+    (here one cell's alpha moved) keeps its own."""
+    import pickle
+
+    from datcomkit.output import read_out
+    from datcomkit.sweep_data import Cells
+
+    first = Cells.of(read_out(FREYA_OUT))
+    second = Cells.of(read_out(FREYA_OUT))
+    second = Cells(second.kinds, second.kind, second.places, second.value + 1.0, second.flag)
+    shared = second.sharing(first)
+    assert shared.places is first.places and shared.kind is first.kind and shared.kinds is first.kinds
+    assert shared.value is second.value and shared.flag is second.flag
+    assert first.sharing(None) is first
+    moved = first.places.copy()
+    moved[np.flatnonzero(~np.isnan(moved[:, 2]))[0], 2] += 0.5
+    other = Cells(first.kinds, first.kind, moved, first.value, first.flag)
+    assert other.sharing(first) is other
+    alone = len(pickle.dumps([first, second]))
+    assert len(pickle.dumps([first, shared])) < alone - first.places.nbytes  # the places once, not twice
 
 
 def test_a_tables_cells_taken_at_once_are_those_of_its_blocks():

@@ -406,7 +406,11 @@ def bare_loop(executable: Path, texts: list[str], scratch: Path) -> float:
 
 def sweep_rows(scratch: Path, repeat: int) -> list[tuple[str, ...]]:
     """Sweep points per second at --jobs 1 and 2 (run_sweep with a fresh cache each time, as the command runs
-    it) against DATCOM alone in a plain loop over the same cards; the median of ``repeat`` turns each."""
+    it) against DATCOM alone in a plain loop over the same cards; the median of ``repeat`` turns each.
+
+    The ratios are paired: each is taken within a turn, between runs next to each other (the loop, then --jobs 1,
+    then --jobs 2, then two loops at once), and the median of the turns' ratios is the verdict's, its range in
+    the note; the machine's speed drifts between turns by more than the targets' margins."""
     import itertools
 
     from datcomkit.sweep_run import run_sweep
@@ -420,7 +424,7 @@ def sweep_rows(scratch: Path, repeat: int) -> list[tuple[str, ...]]:
     texts = [datcomkit.write_card(card_at(card, varies, values))
              for values in itertools.product(*(v.values for v in varies))]
     n = len(texts)
-    times: dict[str, list[float]] = {"bare": [], "bare2": [], "1": [], "2": []}
+    times: dict[str, list[float]] = {"bare": [], "1": [], "2": [], "bare2": []}  # a turn's order
     cpu: dict[str, list[tuple[float, float]]] = {"bare": [], "1": []}  # (this process's, its children's) s
     run_sweep(card, SWEEP, datcom=executable, jobs=2)  # untimed: imports xarray, fills the page cache
     gc.freeze()  # as `datcomkit sweep` freezes what its imports made before it runs the sweep
@@ -444,7 +448,10 @@ def sweep_rows(scratch: Path, repeat: int) -> list[tuple[str, ...]]:
     finally:
         gc.unfreeze()
     rate = {name: n / statistics.median(values) for name, values in times.items()}
-    one, two, machine = rate["1"] / rate["bare"], rate["2"] / rate["1"], rate["bare2"] / rate["bare"]
+    paired = {key: [a / b for a, b in zip(times[slow], times[fast])]  # each turn's ratio of rates
+              for key, (slow, fast) in {"one": ("bare", "1"), "two": ("1", "2"), "machine": ("bare", "bare2")}.items()}
+    one, two, machine = (statistics.median(paired[key]) for key in ("one", "two", "machine"))
+    spread = {key: f"{min(values):.2f}-{max(values):.2f}" for key, values in paired.items()}
     own = (1 / rate["1"] - 1 / rate["bare"]) * 1e3
     # CPU time, steadier than wall time on a machine whose speed drifts: the sweep's own (its process's, less the
     # plain loop's own for starting and waiting for DATCOM) against DATCOM's (the children's of the plain loop)
@@ -453,12 +460,14 @@ def sweep_rows(scratch: Path, repeat: int) -> list[tuple[str, ...]]:
     note = f"Freya XCG x twist, {n} points, median of {repeat}; DATCOM {where}"
     return [row("DATCOM alone, a plain loop", f"{rate['bare']:.0f}", "pts/s", note=note),
             row("DATCOM alone, two loops at once", f"{rate['bare2']:.0f}", "pts/s",
-                note=f"{machine:.2f}x the plain loop: what two CPUs give DATCOM alone on this machine"),
+                note=f"{machine:.2f}x the plain loop (turns {spread['machine']}): what two CPUs give DATCOM alone "
+                     "on this machine"),
             row("sweep --jobs 1", f"{rate['1']:.0f}", "pts/s", ">= 0.5x", f"{'ok' if one >= 0.5 else 'MISSED'}, "
-                f"{one:.2f}x the loop: datcomkit's own work {own:.1f} ms/point against DATCOM's "
-                f"{1e3 / rate['bare']:.1f} ms (CPU: {own_cpu:.1f} against {datcom_cpu:.1f} ms)"),
+                f"{one:.2f}x the loop (turns {spread['one']}): datcomkit's own work {own:.1f} ms/point against "
+                f"DATCOM's {1e3 / rate['bare']:.1f} ms (CPU: {own_cpu:.1f} against {datcom_cpu:.1f} ms)"),
             row("sweep --jobs 2", f"{rate['2']:.0f}", "pts/s", ">= 1.7x", f"{'ok' if two >= 1.7 else 'MISSED'}, "
-                f"{two:.2f}x --jobs 1, {two / machine:.2f} of DATCOM alone's {machine:.2f}x on two loops")]
+                f"{two:.2f}x --jobs 1 (turns {spread['two']}), {two / machine:.2f} of DATCOM alone's {machine:.2f}x "
+                "on two loops")]
 
 
 def main() -> int:

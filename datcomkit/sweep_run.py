@@ -380,7 +380,8 @@ def run_job(job: Job, memo: PageMemo | None = None) -> list[PointResult]:
     points, previous = [], None
     for task, result in zip(job.tasks, runs):
         points.append(_point(task, result, job, memo, previous))
-        previous = points[-1].cells or previous
+        if points[-1].cells is not None:
+            previous = points[-1].cells
     return points
 
 

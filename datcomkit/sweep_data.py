@@ -95,23 +95,24 @@ class Cells:
         index: dict[CellKind, int] = {}
         kinds: list[CellKind] = []
         kind: list[np.ndarray] = []
-        numbers: list[np.ndarray] = []
+        places: list[np.ndarray] = []
+        values: list[np.ndarray] = []
         flags: list[np.ndarray] = []
         for case, page, printed in included(output):
             part = _Part.of_printed(case, page, printed) if made is None else _known(made, case, page, printed)
             if part is None:
                 continue
             kind.append(np.asarray(_indices(part.kinds, index, kinds), dtype=np.int32)[part.block])
-            numbers.append(part.numbers)
+            places.append(part.places)
+            values.append(part.value)
             flags.append(part.flag)
         if not kinds:
             return cls((), np.zeros(0, dtype=np.int32), np.zeros((0, 5)), np.zeros(0), np.zeros(0, dtype=np.int8))
         if memo is not None:  # the points' equal kinds one object: a job's points pickle each kind once
             shared = memo.cache("sweep_kinds")
             kinds = [shared.setdefault(k, k) for k in kinds]
-        joined = np.concatenate(numbers)
-        return cls(tuple(kinds), np.concatenate(kind), np.ascontiguousarray(joined[:, :5]),
-                   np.ascontiguousarray(joined[:, 5]), np.concatenate(flags))
+        return cls(tuple(kinds), np.concatenate(kind), np.concatenate(places), np.concatenate(values),
+                   np.concatenate(flags))
 
     def sharing(self, other: Cells | None) -> Cells:
         """These cells, with ``other``'s kinds, kind and places (the same objects) when the two are laid out alike
@@ -124,11 +125,12 @@ class Cells:
 @dataclass(frozen=True)
 class _Part:
     """The cells of one printed table or matrix: per block (a column) its kind, per cell its block's index among
-    them, its numbers ((n, 6): its :attr:`Cells.places`, then its value) and flag."""
+    them, its place (as :attr:`Cells.places`), value and flag."""
 
     kinds: tuple[CellKind, ...]
     block: np.ndarray
-    numbers: np.ndarray
+    places: np.ndarray
+    value: np.ndarray
     flag: np.ndarray
 
     @classmethod
@@ -142,14 +144,14 @@ class _Part:
         if not columns or not rows:
             return None
         condition = page.condition
-        numbers = np.full((columns * rows, 6), math.nan)
-        numbers[:, :2] = np.asarray([condition.mach, condition.altitude], dtype=float)
-        numbers[:, _COLUMN[cells.axis]] = np.tile(cells.index, columns)
-        numbers[:, 5] = cells.value.ravel()
+        places = np.full((columns * rows, 5), math.nan)
+        places[:, :2] = np.asarray([condition.mach, condition.altitude], dtype=float)
+        places[:, _COLUMN[cells.axis]] = np.tile(cells.index, columns)
         shared = (case.number, case.caseid or "", page.configuration or "", condition.units.get("altitude", ""))
         kinds = tuple(CellKind(*shared, variable_name(name), name, printed.kind, unit)
                       for name, unit in zip(cells.names, cells.units))
-        return cls(kinds, np.repeat(np.arange(columns, dtype=np.int32), rows), numbers, cells.flag.ravel())
+        return cls(kinds, np.repeat(np.arange(columns, dtype=np.int32), rows), places, cells.value.ravel(),
+                   cells.flag.ravel())
 
     @classmethod
     def of(cls, printed: list[Block]) -> _Part | None:
@@ -160,11 +162,12 @@ class _Part:
         kinds = tuple(CellKind(b.case, b.caseid, b.configuration, b.altitude_unit, b.variable, b.datcom_name, b.kind,
                                b.unit) for b in printed)
         sizes = [len(block.value) for block in printed]
-        numbers = np.empty((sum(sizes), 6))  # each column joined once, not written block by block
-        numbers[:, :2] = np.repeat(np.asarray([(b.mach, b.altitude) for b in printed], dtype=float), sizes, axis=0)
-        for j, name in enumerate(("alpha", "delta", "delta_asym", "value"), start=2):
-            numbers[:, j] = np.concatenate([getattr(block, name) for block in printed])
-        return cls(kinds, np.repeat(np.arange(len(printed), dtype=np.int32), sizes), numbers,
+        places = np.empty((sum(sizes), 5))  # each column joined once, not written block by block
+        places[:, :2] = np.repeat(np.asarray([(b.mach, b.altitude) for b in printed], dtype=float), sizes, axis=0)
+        for j, name in enumerate(("alpha", "delta", "delta_asym"), start=2):
+            places[:, j] = np.concatenate([getattr(block, name) for block in printed])
+        return cls(kinds, np.repeat(np.arange(len(printed), dtype=np.int32), sizes), places,
+                   np.concatenate([block.value for block in printed]),
                    np.concatenate([block.flag for block in printed]))
 
 
@@ -367,7 +370,7 @@ class _Cells:
             flag = np.full(value.shape, NOT_COMPUTED, dtype=np.int8)
             for g in np.unique(layout_of[rows]).tolist():
                 layout, mine = self.layouts[g], layout_of[rows] == g
-                places, columns, factor = inner[mine], rows[mine] - self.layouts[g].start, scale[mine]
+                places, columns, factor = inner[mine], rows[mine] - layout.start, scale[mine]
                 if len(places) > 1 and np.bincount(places).max() > 1:  # a place printed twice: the first printed kept
                     places, first = np.unique(places, return_index=True)
                     columns, factor = columns[first], factor[first]

@@ -393,7 +393,8 @@ def parts_equal(a, b) -> bool:
     if a is None or b is None:
         return a is b
     return (a.kinds == b.kinds and a.block.dtype == b.block.dtype
-            and np.array_equal(a.block, b.block) and np.array_equal(a.numbers, b.numbers, equal_nan=True)
+            and np.array_equal(a.block, b.block) and np.array_equal(a.places, b.places, equal_nan=True)
+            and np.array_equal(a.value, b.value, equal_nan=True)
             and a.flag.dtype == b.flag.dtype and np.array_equal(a.flag, b.flag))
 
 

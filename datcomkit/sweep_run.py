@@ -323,7 +323,7 @@ def _gather(pool: Executor | None, futures: list[Future], tasks: list[Task], end
     def take(batch: list[PointResult]) -> None:
         nonlocal done
         for point in batch:
-            if cache is not None and job.cache is None and point.fresh:  # an executor's: sent back
+            if job.keep_output and point.fresh:  # an executor's workers sent the output back: cached here
                 _store(Path(cache), tasks[point.index].card_text, job, point.result)
             results.append(replace(point, result=replace(point.result, output_text=None)))
         done += len(batch)
